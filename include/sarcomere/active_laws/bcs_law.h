@@ -1,0 +1,133 @@
+// The Bestel-Clement-Sorine (BCS) sarcomere law at one quadrature point
+// (MODEL.md §2) and its implicit time discretisations (MODEL.md §3).
+// Equations (B1)-(B4) and the discrete schemes (BE1)-(BE3), (MP1)-(MP3) are
+// written out in doc/bcs_time_discretisation.md.
+#ifndef sarcomere_active_laws_bcs_law_h
+#define sarcomere_active_laws_bcs_law_h
+
+#include <deal.II/base/exceptions.h>
+
+#include <sarcomere/active_laws/electrical_command.h>
+
+namespace sarcomere
+{
+  /**
+   * Parameters of the BCS law (seed names in comments); any consistent unit
+   * system.
+   */
+  struct BCSParameters
+  {
+    double sigma0 = 1.25e5; // sigma0, maximal active tension
+    double k0     = 1e5;    // maximal active stiffness
+    double katp   = 35;     // ATP binding rate [1/s]
+    double krs    = 20;     // release rate [1/s]
+    double alpha  = 1.5;    // cross-bridge destruction by fast shortening
+    double n0     = 1;      // fraction of recruitable cross-bridges, in [0,1]
+    double Es     = 3e6;    // series-element modulus
+    double mu     = 70;     // viscosity of the contractile branch
+    bool   series_element = true; // false: rigid series element, ec = e1D
+
+    /**
+     * Throws ExcMessage naming the offending parameter, e.g.
+     * "BCS law: mu must be > 0 (got -1)", if mu, Es, katp or krs is not
+     * > 0, sigma0, k0 or alpha is not >= 0, or n0 is not in [0, 1].
+     */
+    void
+    check() const;
+  };
+
+  enum class BCSTimeScheme
+  {
+    backward_euler, // (BE1)-(BE3): first order, L-stable
+    midpoint        // (MP1)-(MP3): second order, L-stable, kc >= 0
+  };
+
+  /**
+   * Committed state at one quadrature point at the end of an accepted step.
+   * The zero state (all members 0) is the rest state at e1D = 0.
+   */
+  struct BCSState
+  {
+    double stiffness          = 0; // kc
+    double tension            = 0; // tau_c
+    double contractile_strain = 0; // ec
+    double fibre_strain       = 0; // e1D at that time (used by midpoint)
+  };
+
+  struct BCSResponse
+  {
+    double   stress;          // sigma_1D at t_{n+1}
+    double   dstress_dstrain; // consistent d sigma_1D / d e1D (condensed)
+    BCSState state;           // trial state at t_{n+1}
+    unsigned int local_iterations = 0; // Newton iterations of the ec solve
+  };
+
+  /**
+   * Thrown by BCSLaw::update() if the local solve for ec does not converge
+   * (it never did in the tests: see doc/bcs_time_discretisation.md). The
+   * caller should treat it like a failed global Newton step (cut dt).
+   */
+  DeclException4(ExcBCSLocalSolveFailed,
+                 double,
+                 double,
+                 double,
+                 unsigned int,
+                 << "BCS law: the local Newton iteration for ec did not "
+                    "converge (e1D = "
+                 << arg1 << ", dt = " << arg2 << ", relative residual "
+                 << arg3 << " after " << arg4 << " iterations)");
+
+  /**
+   * The BCS law, (B1)-(B4) of doc/bcs_time_discretisation.md:
+   *   dkc/dt  = -(|u| + alpha |dec/dt|) kc  + n0 k0 |u|_+            (B1)
+   *   dtau/dt = -(|u| + alpha |dec/dt|) tau + kc dec/dt + n0 sigma0 |u|_+
+   *                                                                  (B2)
+   *   sigma_1D = Es (e1D - ec) = tau + mu dec/dt                     (B3)
+   * (with series_element == false: ec = e1D and sigma_1D = tau + mu de1D/dt,
+   * (B4)), discretised implicitly over one step. The object is immutable and
+   * may be shared between threads.
+   */
+  class BCSLaw
+  {
+  public:
+    BCSLaw(const BCSParameters &parameters, const BCSTimeScheme scheme);
+
+    /**
+     * Advance from the committed state `old` over a step of length dt > 0 to
+     * the trial fibre strain e1d_new, with the electrical command averaged
+     * over the step. Pure function: it modifies nothing and may be called any
+     * number of times per step (Newton iterates, line-search probes).
+     * Throws ExcBCSLocalSolveFailed if the local solve fails.
+     */
+    BCSResponse
+    update(const BCSState          &old,
+           const double             e1d_new,
+           const ElectricalCommand &command,
+           const double             dt) const;
+
+    /**
+     * The residual R(ec) of the scalar equation that update() solves for
+     * the contractile strain ec at t_{n+1} ((BE4) or (MP4), in stress
+     * units; continuous and decreasing in ec). Only meaningful with a series
+     * element; exposed for verification.
+     */
+    double
+    local_residual(const BCSState          &old,
+                   const double             e1d_new,
+                   const ElectricalCommand &command,
+                   const double             dt,
+                   const double             contractile_strain) const;
+
+    const BCSParameters &
+    get_parameters() const;
+
+    BCSTimeScheme
+    get_scheme() const;
+
+  private:
+    const BCSParameters parameters;
+    const BCSTimeScheme scheme;
+  };
+} // namespace sarcomere
+
+#endif

@@ -1,0 +1,59 @@
+// Electrical command u(t) of the Bestel-Clement-Sorine law (MODEL.md §2),
+// averaged exactly over a time step. See doc/bcs_time_discretisation.md.
+#ifndef sarcomere_active_laws_electrical_command_h
+#define sarcomere_active_laws_electrical_command_h
+
+namespace sarcomere
+{
+  /**
+   * The electrical command averaged over a time step [t0, t1]:
+   * abs_u = (1/dt) \int |u| dt and pos_u = (1/dt) \int |u|_+ dt. u(t) is
+   * piecewise constant, so both averages are exact (time fractions).
+   */
+  struct ElectricalCommand
+  {
+    double abs_u; // mean |u| over the step [1/time]
+    double pos_u; // mean |u|_+ = max(u, 0) over the step [1/time]
+  };
+
+  /**
+   * Throws ExcMessage naming the offending quantity unless Td is finite,
+   * hp > 0 and 0 <= APD <= hp. Call it once per scene (or per nodal value),
+   * not at every quadrature point.
+   */
+  void
+  check_activation(const double depolarization_time,
+                   const double action_potential_duration,
+                   const double heart_period);
+
+  /**
+   * Whether the point is depolarised at time t (MODEL.md §2):
+   * t >= Td and ((t - Td) mod hp) < APD, i.e. u(t) = +katp.
+   */
+  bool
+  is_depolarized(const double t,
+                 const double depolarization_time,
+                 const double action_potential_duration,
+                 const double heart_period);
+
+  /**
+   * Exact averages of |u| and |u|_+ over [t0, t1] for the command of
+   * MODEL.md §2:
+   *   u(t) = +katp  if t >= Td and ((t - Td) mod hp) < APD,
+   *   u(t) = -krs   otherwise (in particular for t < Td: at rest).
+   * Steps that straddle a depolarisation, a repolarisation or several beats
+   * are handled by computing the depolarised time in [t0, t1]. For t1 == t0
+   * the instantaneous values at t0 are returned. Requires t1 >= t0 and the
+   * conditions of check_activation() (checked in debug mode only).
+   */
+  ElectricalCommand
+  electrical_command(const double t0,
+                     const double t1,
+                     const double depolarization_time,
+                     const double action_potential_duration,
+                     const double heart_period,
+                     const double katp,
+                     const double krs);
+} // namespace sarcomere
+
+#endif

@@ -1,0 +1,31 @@
+// Output and postprocessing parameters.
+#ifndef sarcomere_output_output_parameters_h
+#define sarcomere_output_output_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sarcomere
+{
+  using namespace dealii;
+
+  struct OutputParameters
+  {
+    std::string  directory; // relative to the working directory
+    bool         write_vtu;
+    unsigned int interval;  // write a VTU every `interval` steps
+    bool         print_timing;
+    std::vector<std::pair<std::string, Point<3>>> points; // labelled points
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+} // namespace sarcomere
+
+#endif

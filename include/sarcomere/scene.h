@@ -1,0 +1,76 @@
+// A scene: all parameters of one run, read from a .prm file (one subsection
+// per concern, as in deal.II step-44), with command-line overrides.
+#ifndef sarcomere_scene_h
+#define sarcomere_scene_h
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <sarcomere/active_laws/active_law_parameters.h>
+#include <sarcomere/boundary_conditions/boundary_conditions.h>
+#include <sarcomere/fibres/fibres.h>
+#include <sarcomere/materials/passive_laws.h>
+#include <sarcomere/mesh/mesh.h>
+#include <sarcomere/output/output_parameters.h>
+#include <sarcomere/solver/solver_parameters.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sarcomere
+{
+  using namespace dealii;
+
+  struct Scene
+  {
+    MeshParameters              mesh;
+    FiniteElementParameters     finite_element;
+    MaterialParameters          materials;
+    FibreParameters             fibres;
+    ActiveLawParameters         active_law;
+    BoundaryConditionParameters boundary_conditions;
+    TimeParameters              time;
+    NonlinearSolverParameters   nonlinear_solver;
+    OutputParameters            output;
+
+    Scene() = default;
+    Scene(const Scene &) = delete; // KINSOL's entries point into this object
+
+    // Declares every entry (with default, pattern and documentation).
+    void
+    declare_parameters(ParameterHandler &prm);
+
+    // Reads `file` (.prm), then applies `overrides` ("Subsection/Entry=value")
+    // in order. Every error names the file, line or entry.
+    void
+    read(const std::string &file, const std::vector<std::string> &overrides);
+
+    // The folder of the scene file: relative paths in it resolve against it.
+    std::string directory;
+
+  private:
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+
+  // `path` if absolute, else `directory`/`path`.
+  std::string
+  resolve_path(const std::string &directory, const std::string &path);
+
+  // A FunctionParser of `n_components` ';'-separated expressions in
+  // `variables` (e.g. "x,y,z" or "x,y,z,t", the last one being time). A
+  // syntax error or a wrong number of components names `entry`.
+  template <int dim>
+  std::unique_ptr<FunctionParser<dim>>
+  make_function_parser(const std::string &expression,
+                       const unsigned int n_components,
+                       const std::string &variables,
+                       const std::string &entry);
+
+  // The message of an exception without deal.II's file/line banner.
+  std::string
+  error_message(const std::exception &exc);
+} // namespace sarcomere
+
+#endif

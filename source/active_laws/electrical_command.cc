@@ -1,0 +1,134 @@
+#include <deal.II/base/exceptions.h>
+
+#include <sarcomere/active_laws/electrical_command.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sarcomere
+{
+  using namespace dealii;
+
+  namespace
+  {
+    // Time spent depolarised in [Td, t]: the measure of
+    // {s <= t : s >= Td, ((s - Td) mod hp) < APD}. Non-decreasing and
+    // continuous in t, so the depolarised time in [t0, t1] is
+    // depolarized_time(t1) - depolarized_time(t0).
+    double
+    depolarized_time(const double t,
+                     const double Td,
+                     const double APD,
+                     const double hp)
+    {
+      if (t <= Td)
+        return 0.;
+      const double s     = t - Td;
+      const double beats = std::floor(s / hp);
+      // The remainder is clamped against round-off in floor(s / hp).
+      const double r = std::min(std::max(s - beats * hp, 0.), hp);
+      return beats * APD + std::min(r, APD);
+    }
+  } // namespace
+
+
+
+  void
+  check_activation(const double depolarization_time,
+                   const double action_potential_duration,
+                   const double heart_period)
+  {
+    const auto fail = [](const std::string &text) {
+      AssertThrow(false, ExcMessage(text));
+    };
+    if (!std::isfinite(depolarization_time))
+      {
+        std::ostringstream text;
+        text << "depolarization time (" << depolarization_time
+             << " s) must be a finite number";
+        fail(text.str());
+      }
+    if (!(heart_period > 0) || !std::isfinite(heart_period))
+      {
+        std::ostringstream text;
+        text << "heart period (" << heart_period << " s) must be > 0";
+        fail(text.str());
+      }
+    if (!(action_potential_duration >= 0))
+      {
+        std::ostringstream text;
+        text << "action potential duration (" << action_potential_duration
+             << " s) must be >= 0";
+        fail(text.str());
+      }
+    if (!(action_potential_duration <= heart_period))
+      {
+        std::ostringstream text;
+        text << "action potential duration (" << action_potential_duration
+             << " s) must not exceed the heart period (" << heart_period
+             << " s)";
+        fail(text.str());
+      }
+  }
+
+
+
+  bool
+  is_depolarized(const double t,
+                 const double depolarization_time,
+                 const double action_potential_duration,
+                 const double heart_period)
+  {
+    if (t < depolarization_time)
+      return false;
+    const double s = t - depolarization_time;
+    const double r = s - std::floor(s / heart_period) * heart_period;
+    return r < action_potential_duration;
+  }
+
+
+
+  ElectricalCommand
+  electrical_command(const double t0,
+                     const double t1,
+                     const double depolarization_time,
+                     const double action_potential_duration,
+                     const double heart_period,
+                     const double katp,
+                     const double krs)
+  {
+    Assert(t1 >= t0, ExcMessage("electrical_command: needs t1 >= t0"));
+    Assert(heart_period > 0 && action_potential_duration >= 0 &&
+             action_potential_duration <= heart_period,
+           ExcMessage("electrical_command: invalid activation, see "
+                      "check_activation()"));
+
+    // Fraction of [t0, t1] with u = +katp; u = -krs on the rest.
+    double depolarized_fraction;
+    if (t1 > t0)
+      {
+        const double d =
+          depolarized_time(t1,
+                           depolarization_time,
+                           action_potential_duration,
+                           heart_period) -
+          depolarized_time(t0,
+                           depolarization_time,
+                           action_potential_duration,
+                           heart_period);
+        depolarized_fraction = std::min(std::max(d / (t1 - t0), 0.), 1.);
+      }
+    else
+      depolarized_fraction = is_depolarized(t0,
+                                            depolarization_time,
+                                            action_potential_duration,
+                                            heart_period) ?
+                               1. :
+                               0.;
+
+    // Mean |u| and mean |u|_+ (MODEL.md §2, electrical command).
+    return {depolarized_fraction * katp + (1. - depolarized_fraction) * krs,
+            depolarized_fraction * katp};
+  }
+} // namespace sarcomere

@@ -1,0 +1,132 @@
+#include <deal.II/base/utilities.h>
+
+#include <sarcomere/boundary_conditions/boundary_conditions.h>
+
+namespace sarcomere
+{
+  void
+  BoundaryConditionParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Boundary conditions");
+    {
+      prm.declare_entry(
+        "Dirichlet",
+        "",
+        Patterns::List(Patterns::Anything(), 0, 1000, ";"),
+        "Displacement constraints as 'id: components' pairs separated by "
+        "';', e.g. '0: xyz; 2: x' holds boundary 0 in all directions and "
+        "boundary 2 in x.");
+      prm.declare_entry("Dirichlet displacement",
+                        "0; 0; 0",
+                        Patterns::Anything(),
+                        "Prescribed displacement u_D(x, y, z, t) on the "
+                        "constrained components, three expressions separated "
+                        "by ';' [length unit].");
+      prm.declare_entry("Pressure boundary ids",
+                        "",
+                        Patterns::List(Patterns::Integer(0, 255)),
+                        "Boundary ids carrying the follower pressure.");
+      prm.declare_entry("Pressure",
+                        "0",
+                        Patterns::Anything(),
+                        "Follower pressure p(x, y, z, t) on those ids, acting "
+                        "against the outward normal [stress unit].");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  BoundaryConditionParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Boundary conditions");
+    {
+      dirichlet.clear();
+      for (const std::string &item :
+           Utilities::split_string_list(prm.get("Dirichlet"), ';'))
+        {
+          const auto parts = Utilities::split_string_list(item, ':');
+          AssertThrow(parts.size() == 2,
+                      ExcMessage("Boundary conditions/Dirichlet: '" + item +
+                                 "' is not of the form 'id: components'."));
+          int id = -1;
+          try
+            {
+              id = Utilities::string_to_int(parts[0]);
+            }
+          catch (...)
+            {}
+          AssertThrow(id >= 0 && id < 255,
+                      ExcMessage("Boundary conditions/Dirichlet: '" +
+                                 parts[0] + "' is not a boundary id."));
+          std::array<bool, 3> mask = {{false, false, false}};
+          for (const char c : parts[1])
+            {
+              AssertThrow(c == 'x' || c == 'y' || c == 'z',
+                          ExcMessage("Boundary conditions/Dirichlet: '" +
+                                     parts[1] +
+                                     "' is not a set of components (x, y, "
+                                     "z)."));
+              mask[c - 'x'] = true;
+            }
+          dirichlet[id] = mask;
+        }
+      dirichlet_displacement = prm.get("Dirichlet displacement");
+      pressure_ids.clear();
+      for (const int id : Utilities::string_to_int(
+             Utilities::split_string_list(prm.get("Pressure boundary ids"))))
+        pressure_ids.insert(id);
+      pressure = prm.get("Pressure");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  BoundaryConditionParameters::check_against(
+    const Triangulation<3> &triangulation) const
+  {
+    const auto ids = triangulation.get_boundary_ids();
+    const auto check = [&](const types::boundary_id id, const char *entry) {
+      AssertThrow(std::find(ids.begin(), ids.end(), id) != ids.end(),
+                  ExcMessage("Boundary conditions/" + std::string(entry) +
+                             " names boundary id " + std::to_string(id) +
+                             ", which the mesh does not have (it has " +
+                             [&] {
+                               std::string s;
+                               for (const auto i : ids)
+                                 s += (s.empty() ? "" : ", ") +
+                                      std::to_string(i);
+                               return s;
+                             }() +
+                             ")."));
+    };
+    for (const auto &[id, mask] : dirichlet)
+      check(id, "Dirichlet");
+    for (const auto id : pressure_ids)
+      check(id, "Pressure boundary ids");
+  }
+
+  FollowerPressureResponse
+  follower_pressure(const double        pressure,
+                    const Tensor<2, 3> &F,
+                    const Tensor<1, 3> &normal,
+                    const bool          tangent)
+  {
+    const double       J       = determinant(F);
+    const Tensor<2, 3> F_inv_T = transpose(invert(F));
+    FollowerPressureResponse response;
+    response.traction = pressure * J * (F_inv_T * normal);
+    if (tangent)
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int k = 0; k < 3; ++k)
+          for (unsigned int K = 0; K < 3; ++K)
+            {
+              double sum = 0;
+              for (unsigned int I = 0; I < 3; ++I)
+                sum += (F_inv_T[i][I] * F_inv_T[k][K] -
+                        F_inv_T[i][K] * F_inv_T[k][I]) *
+                       normal[I];
+              response.dtraction_dF[i][k][K] = pressure * J * sum;
+            }
+    return response;
+  }
+} // namespace sarcomere

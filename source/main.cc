@@ -1,0 +1,83 @@
+// sarcomere: active contraction of heart muscle.
+//   sarcomere scene.prm [--set "Subsection/Entry=value"]...
+#include <deal.II/base/multithread_info.h>
+
+#include <sarcomere/scene.h>
+#include <sarcomere/solver/solid.h>
+
+#include <iostream>
+
+namespace
+{
+  const char *usage =
+    "usage: sarcomere SCENE.prm [--set \"Subsection/Entry=value\"]...\n"
+    "       sarcomere --print-parameters\n"
+    "       sarcomere --help\n"
+    "\n"
+    "Solves the quasi-static finite-strain mechanics of the scene and writes\n"
+    "VTU files, solution.pvd and statistics.csv into Output/Directory.\n"
+    "  --set S/E=V         override an entry of the scene (repeatable)\n"
+    "  --print-parameters  print every entry with its default, pattern and\n"
+    "                      documentation\n";
+}
+
+int
+main(int argc, char **argv)
+{
+  using namespace sarcomere;
+  try
+    {
+      std::string              scene_file;
+      std::vector<std::string> overrides;
+      for (int i = 1; i < argc; ++i)
+        {
+          const std::string arg = argv[i];
+          if (arg == "--help" || arg == "-h")
+            {
+              std::cout << usage;
+              return 0;
+            }
+          else if (arg == "--print-parameters")
+            {
+              Scene            scene;
+              ParameterHandler prm;
+              scene.declare_parameters(prm);
+              prm.print_parameters(std::cout, ParameterHandler::Text);
+              return 0;
+            }
+          else if (arg == "--set")
+            {
+              if (i + 1 >= argc)
+                throw std::runtime_error("--set needs an argument "
+                                         "'Subsection/Entry=value'.");
+              overrides.emplace_back(argv[++i]);
+            }
+          else if (arg.rfind("--set=", 0) == 0)
+            overrides.emplace_back(arg.substr(6));
+          else if (!arg.empty() && arg[0] == '-')
+            throw std::runtime_error("unknown option '" + arg + "'.\n" + usage);
+          else if (scene_file.empty())
+            scene_file = arg;
+          else
+            throw std::runtime_error("more than one scene file given.\n" +
+                                     std::string(usage));
+        }
+      if (scene_file.empty())
+        {
+          std::cerr << usage;
+          return 2;
+        }
+
+      Scene scene;
+      scene.read(scene_file, overrides);
+      Solid solid(scene);
+      solid.setup();
+      solid.run();
+    }
+  catch (const std::exception &exc)
+    {
+      std::cerr << "sarcomere: error: " << error_message(exc) << std::endl;
+      return 1;
+    }
+  return 0;
+}

@@ -1,0 +1,151 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <sarcomere/mesh/mesh.h>
+#include <sarcomere/scene.h>
+
+#include <fstream>
+
+namespace sarcomere
+{
+  void
+  MeshParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Mesh");
+    {
+      prm.declare_entry("Type",
+                        "box",
+                        Patterns::Selection("box|box tetrahedra|gmsh"),
+                        "box: hexahedra on [lower, upper corner]; box "
+                        "tetrahedra: the same box, each hexahedron split into "
+                        "5 tetrahedra; gmsh: read File name (.msh), physical "
+                        "surface tags become boundary ids.");
+      prm.declare_entry("Lower corner",
+                        "0, 0, 0",
+                        Patterns::List(Patterns::Double(), 3, 3),
+                        "Box corner with the smallest coordinates [length "
+                        "unit of the scene, e.g. mm].");
+      prm.declare_entry("Upper corner",
+                        "1, 1, 1",
+                        Patterns::List(Patterns::Double(), 3, 3),
+                        "Box corner with the largest coordinates [length "
+                        "unit].");
+      prm.declare_entry("Subdivisions",
+                        "1, 1, 1",
+                        Patterns::List(Patterns::Integer(1, 10000), 3, 3),
+                        "Number of box cells in x, y, z [-].");
+      prm.declare_entry("File name",
+                        "",
+                        Patterns::Anything(),
+                        "Gmsh mesh file, relative to the folder of the scene "
+                        "file.");
+      prm.declare_entry("Global refinements",
+                        "0",
+                        Patterns::Integer(0, 8),
+                        "Uniform refinements after the mesh is built [-].");
+      prm.declare_entry("Distortion",
+                        "0",
+                        Patterns::Double(0, 0.4),
+                        "Random displacement of interior vertices, as a "
+                        "fraction of the local cell size (patch tests) [-].");
+      prm.declare_entry("Scaling",
+                        "1",
+                        Patterns::Double(0, Patterns::Double::max_double_value),
+                        "Factor applied to all vertex coordinates [-].");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  MeshParameters::parse_parameters(ParameterHandler  &prm,
+                                   const std::string &scene_directory)
+  {
+    prm.enter_subsection("Mesh");
+    {
+      type                  = prm.get("Type");
+      const auto lower      = Utilities::string_to_double(
+        Utilities::split_string_list(prm.get("Lower corner")));
+      const auto upper = Utilities::string_to_double(
+        Utilities::split_string_list(prm.get("Upper corner")));
+      const auto n = Utilities::string_to_int(
+        Utilities::split_string_list(prm.get("Subdivisions")));
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          lower_corner[d] = lower[d];
+          upper_corner[d] = upper[d];
+          AssertThrow(upper[d] > lower[d],
+                      ExcMessage("Mesh/Upper corner must exceed Mesh/Lower "
+                                 "corner in every coordinate."));
+        }
+      subdivisions.assign(n.begin(), n.end());
+      file_name = prm.get("File name");
+      if (!file_name.empty())
+        file_name = resolve_path(scene_directory, file_name);
+      global_refinements = prm.get_integer("Global refinements");
+      distortion         = prm.get_double("Distortion");
+      scaling            = prm.get_double("Scaling");
+      AssertThrow(scaling > 0, ExcMessage("Mesh/Scaling must be > 0."));
+      AssertThrow(type != "gmsh" || !file_name.empty(),
+                  ExcMessage("Mesh/File name is required with Mesh/Type = "
+                             "gmsh."));
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  make_mesh(const MeshParameters &parameters, Triangulation<3> &triangulation)
+  {
+    triangulation.clear();
+    if (parameters.type == "box")
+      GridGenerator::subdivided_hyper_rectangle(triangulation,
+                                                parameters.subdivisions,
+                                                parameters.lower_corner,
+                                                parameters.upper_corner,
+                                                /*colorize=*/true);
+    else if (parameters.type == "box tetrahedra")
+      GridGenerator::subdivided_hyper_rectangle_with_simplices(
+        triangulation,
+        parameters.subdivisions,
+        parameters.lower_corner,
+        parameters.upper_corner,
+        /*colorize=*/true);
+    else
+      {
+        std::ifstream in(parameters.file_name);
+        AssertThrow(in.good(),
+                    ExcMessage("Cannot open the mesh file " +
+                               parameters.file_name + " (Mesh/File name)."));
+        GridIn<3> grid_in(triangulation);
+        try
+          {
+            grid_in.read_msh(in);
+          }
+        catch (const ExceptionBase &exc)
+          {
+            std::ostringstream info;
+            exc.print_info(info);
+            AssertThrow(false,
+                        ExcMessage("Cannot read the Gmsh mesh file " +
+                                   parameters.file_name + ": " + info.str()));
+          }
+        AssertThrow(triangulation.n_active_cells() > 0,
+                    ExcMessage("The mesh file " + parameters.file_name +
+                               " holds no volume cells."));
+        AssertThrow(triangulation.all_reference_cells_are_hyper_cube() ||
+                      triangulation.all_reference_cells_are_simplex(),
+                    ExcMessage("The mesh file " + parameters.file_name +
+                               " mixes hexahedra and tetrahedra, which is not "
+                               "supported."));
+      }
+    if (parameters.scaling != 1.0)
+      GridTools::scale(parameters.scaling, triangulation);
+    triangulation.refine_global(parameters.global_refinements);
+    if (parameters.distortion > 0)
+      GridTools::distort_random(parameters.distortion,
+                                triangulation,
+                                /*keep_boundary=*/true,
+                                /*seed=*/42);
+  }
+} // namespace sarcomere

@@ -1,0 +1,88 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
+#include <sarcomere/output/output_parameters.h>
+
+namespace sarcomere
+{
+  void
+  OutputParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    {
+      prm.declare_entry("Directory",
+                        "output",
+                        Patterns::Anything(),
+                        "Folder for the VTU/PVD files and statistics.csv, "
+                        "relative to the working directory.");
+      prm.declare_entry("Write VTU",
+                        "true",
+                        Patterns::Bool(),
+                        "Write one VTU file per output step and a PVD time "
+                        "series.");
+      prm.declare_entry("Interval",
+                        "1",
+                        Patterns::Integer(1),
+                        "Write a VTU file every this many steps (the last "
+                        "step is always written) [-].");
+      prm.declare_entry("Print timing",
+                        "true",
+                        Patterns::Bool(),
+                        "Print wall times in the summary (off in tests, "
+                        "whose output must not depend on the machine).");
+    }
+    prm.leave_subsection();
+    prm.enter_subsection("Postprocessing");
+    {
+      prm.declare_entry("Points",
+                        "",
+                        Patterns::List(Patterns::Anything(), 0, 100, ";"),
+                        "Labelled reference points whose deformed position "
+                        "becomes the statistics.csv columns label:x, label:y, "
+                        "label:z, e.g. 'tip: 10, 0.5, 1' [length unit].");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  OutputParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    directory    = prm.get("Directory");
+    write_vtu    = prm.get_bool("Write VTU");
+    interval     = prm.get_integer("Interval");
+    print_timing = prm.get_bool("Print timing");
+    prm.leave_subsection();
+    AssertThrow(!directory.empty(),
+                ExcMessage("Output/Directory must not be empty."));
+
+    prm.enter_subsection("Postprocessing");
+    points.clear();
+    for (const std::string &item :
+         Utilities::split_string_list(prm.get("Points"), ';'))
+      {
+        const auto parts = Utilities::split_string_list(item, ':');
+        bool       ok    = parts.size() == 2 && !parts[0].empty();
+        Point<3>   x;
+        if (ok)
+          {
+            const auto c = Utilities::split_string_list(parts[1], ',');
+            ok           = c.size() == 3;
+            try
+              {
+                for (unsigned int d = 0; ok && d < 3; ++d)
+                  x[d] = Utilities::string_to_double(c[d]);
+              }
+            catch (...)
+              {
+                ok = false;
+              }
+          }
+        AssertThrow(ok,
+                    ExcMessage("Postprocessing/Points: '" + item +
+                               "' is not of the form 'label: x, y, z'."));
+        points.emplace_back(parts[0], x);
+      }
+    prm.leave_subsection();
+  }
+} // namespace sarcomere

@@ -1,0 +1,171 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
+#include <sarcomere/scene.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace sarcomere
+{
+  void
+  Scene::declare_parameters(ParameterHandler &prm)
+  {
+    MeshParameters::declare_parameters(prm);
+    FiniteElementParameters::declare_parameters(prm);
+    MaterialParameters::declare_parameters(prm);
+    FibreParameters::declare_parameters(prm);
+    ActiveLawParameters::declare_parameters(prm);
+    BoundaryConditionParameters::declare_parameters(prm);
+    TimeParameters::declare_parameters(prm);
+    nonlinear_solver.declare_parameters(prm);
+    OutputParameters::declare_parameters(prm);
+  }
+
+  void
+  Scene::parse_parameters(ParameterHandler &prm)
+  {
+    mesh.parse_parameters(prm, directory);
+    finite_element.parse_parameters(prm);
+    materials.parse_parameters(prm);
+    fibres.parse_parameters(prm);
+    active_law.parse_parameters(prm);
+    boundary_conditions.parse_parameters(prm);
+    time.parse_parameters(prm);
+    nonlinear_solver.parse_parameters(prm);
+    output.parse_parameters(prm);
+
+    AssertThrow(materials.incompressibility != Incompressibility::exact ||
+                  finite_element.degree >= 2,
+                ExcMessage("Materials/Incompressibility = exact needs Finite "
+                           "element/Polynomial degree = 2 (Taylor-Hood Q2/Q1 "
+                           "or P2/P1); degree 1 would lock or be unstable."));
+  }
+
+  void
+  Scene::read(const std::string &file, const std::vector<std::string> &overrides)
+  {
+    {
+      std::ifstream in(file);
+      AssertThrow(in.good(),
+                  ExcMessage("Cannot open the scene file " + file + "."));
+    }
+    directory = std::filesystem::absolute(file).parent_path().string();
+
+    ParameterHandler prm;
+    declare_parameters(prm);
+    try
+      {
+        prm.parse_input(file, "", /*skip_undefined=*/false,
+                        /*assert_mandatory_entries_are_found=*/false);
+      }
+    catch (const ExceptionBase &exc)
+      {
+        AssertThrow(false, ExcMessage(error_message(exc)));
+      }
+
+    for (const std::string &item : overrides)
+      {
+        const auto equal = item.find('=');
+        AssertThrow(equal != std::string::npos,
+                    ExcMessage("--set '" + item +
+                               "' is not of the form 'Subsection/Entry=value'."));
+        const std::string path  = Utilities::trim(item.substr(0, equal));
+        const std::string value = Utilities::trim(item.substr(equal + 1));
+        const auto        parts = Utilities::split_string_list(path, '/');
+        try
+          {
+            for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+              prm.enter_subsection(parts[i]);
+            prm.set(parts.back(), value);
+            for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+              prm.leave_subsection();
+          }
+        catch (const ExceptionBase &exc)
+          {
+            AssertThrow(false,
+                        ExcMessage("--set '" + item + "': " +
+                                   error_message(exc)));
+          }
+      }
+    try
+      {
+        parse_parameters(prm);
+      }
+    catch (const ExceptionBase &exc)
+      {
+        AssertThrow(false,
+                    ExcMessage("In the scene " + file + ": " +
+                               error_message(exc)));
+      }
+  }
+
+  std::string
+  resolve_path(const std::string &directory, const std::string &path)
+  {
+    const std::filesystem::path p(path);
+    return p.is_absolute() ? path : (std::filesystem::path(directory) / p).string();
+  }
+
+  template <int dim>
+  std::unique_ptr<FunctionParser<dim>>
+  make_function_parser(const std::string &expression,
+                       const unsigned int n_components,
+                       const std::string &variables,
+                       const std::string &entry)
+  {
+    const auto components = Utilities::split_string_list(expression, ';');
+    AssertThrow(components.size() == n_components,
+                ExcMessage(entry + " = '" + expression + "' must have " +
+                           std::to_string(n_components) +
+                           " expression(s) separated by ';', it has " +
+                           std::to_string(components.size()) + "."));
+    const bool time_dependent =
+      Utilities::split_string_list(variables).size() == dim + 1;
+    auto parser = std::make_unique<FunctionParser<dim>>(n_components);
+    try
+      {
+        parser->initialize(variables,
+                           components,
+                           {{"pi", numbers::PI}},
+                           time_dependent);
+        // muParser parses lazily: evaluate once so that errors show here.
+        Vector<double> values(n_components);
+        parser->vector_value(Point<dim>(), values);
+      }
+    catch (const std::exception &exc)
+      {
+        AssertThrow(false,
+                    ExcMessage(entry + " = '" + expression +
+                               "' is not a valid expression of " + variables +
+                               ": " + error_message(exc)));
+      }
+    return parser;
+  }
+
+  template std::unique_ptr<FunctionParser<3>>
+  make_function_parser<3>(const std::string &,
+                          const unsigned int,
+                          const std::string &,
+                          const std::string &);
+
+  std::string
+  error_message(const std::exception &exc)
+  {
+    if (const auto *deal_exc = dynamic_cast<const ExceptionBase *>(&exc))
+      {
+        std::ostringstream info;
+        deal_exc->print_info(info);
+        std::string message = Utilities::trim(info.str());
+        // deal.II prefixes the additional information of some exceptions.
+        const std::string prefix = "The violated condition was:";
+        if (message.rfind("Additional information:", 0) == 0)
+          message = Utilities::trim(message.substr(23));
+        if (message.find(prefix) == 0)
+          message = Utilities::trim(message.substr(message.find('\n') + 1));
+        return message;
+      }
+    return exc.what();
+  }
+} // namespace sarcomere

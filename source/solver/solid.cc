@@ -1,0 +1,710 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/work_stream.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_dgq.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_simplex_p.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_fe.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/vector_tools.h>
+#include <deal.II/sundials/kinsol.h>
+
+#include <sarcomere/boundary_conditions/boundary_conditions.h>
+#include <sarcomere/materials/stress_response.h>
+#include <sarcomere/mesh/mesh.h>
+#include <sarcomere/solver/solid.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+namespace sarcomere
+{
+  namespace
+  {
+    // Cell averages of quadrature-point fields written to the VTU files.
+    const std::vector<std::string> cell_field_names = {
+      "fibre", "fibre", "fibre", "J", "fibre_strain", "fibre_stress"};
+
+    // The Dirichlet displacement as a function with the FE's components
+    // (the pressure component, if any, is never constrained).
+    class DirichletFunction : public Function<3>
+    {
+    public:
+      DirichletFunction(const FunctionParser<3> &u_D,
+                        const unsigned int       n_components)
+        : Function<3>(n_components)
+        , u_D(u_D)
+      {}
+      double
+      value(const Point<3> &x, const unsigned int c) const override
+      {
+        return c < 3 ? u_D.value(x, c) : 0.;
+      }
+
+    private:
+      const FunctionParser<3> &u_D;
+    };
+  } // namespace
+
+  struct Solid::ScratchData
+  {
+    ScratchData(const Mapping<3>       &mapping,
+                const FiniteElement<3> &fe,
+                const Quadrature<3>    &quadrature,
+                const Quadrature<2>    &face_quadrature)
+      : fe_values(mapping,
+                  fe,
+                  quadrature,
+                  update_values | update_gradients | update_JxW_values |
+                    update_quadrature_points)
+      , fe_face_values(mapping,
+                       fe,
+                       face_quadrature,
+                       update_values | update_gradients |
+                         update_normal_vectors | update_JxW_values |
+                         update_quadrature_points)
+      , displacement_gradients(quadrature.size())
+      , pressure_values(quadrature.size())
+      , face_displacement_gradients(face_quadrature.size())
+    {}
+    ScratchData(const ScratchData &other)
+      : ScratchData(other.fe_values.get_mapping(),
+                    other.fe_values.get_fe(),
+                    other.fe_values.get_quadrature(),
+                    other.fe_face_values.get_quadrature())
+    {}
+
+    FEValues<3>               fe_values;
+    FEFaceValues<3>           fe_face_values;
+    std::vector<Tensor<2, 3>> displacement_gradients;
+    std::vector<double>       pressure_values;
+    std::vector<Tensor<2, 3>> face_displacement_gradients;
+  };
+
+  struct Solid::CopyData
+  {
+    FullMatrix<double>                   cell_matrix;
+    Vector<double>                       cell_residual;
+    std::vector<types::global_dof_index> dof_indices;
+  };
+
+  Solid::Solid(const Scene &scene)
+    : scene(scene)
+    , dof_handler(triangulation)
+    , cell_data_dof_handler(triangulation)
+    , mixed(scene.materials.incompressibility == Incompressibility::exact)
+    , fibres(scene.fibres)
+    , timer(std::cout,
+            scene.output.print_timing ? TimerOutput::summary :
+                                        TimerOutput::never,
+            TimerOutput::wall_times)
+  {
+    dirichlet_displacement = make_function_parser<3>(
+      scene.boundary_conditions.dirichlet_displacement,
+      3,
+      "x,y,z,t",
+      "Boundary conditions/Dirichlet displacement");
+    pressure = make_function_parser<3>(scene.boundary_conditions.pressure,
+                                       1,
+                                       "x,y,z,t",
+                                       "Boundary conditions/Pressure");
+    active_tension = make_function_parser<3>(scene.active_law.tension,
+                                             1,
+                                             "x,y,z,t",
+                                             "Active law/Tension");
+  }
+
+  Solid::~Solid()
+  {
+    dof_handler.clear();
+    cell_data_dof_handler.clear();
+  }
+
+  void
+  Solid::make_finite_element()
+  {
+    const unsigned int k       = scene.finite_element.degree;
+    const unsigned int n_gauss = k + 1 + scene.finite_element.extra_quadrature;
+    if (triangulation.all_reference_cells_are_simplex())
+      {
+        mapping = std::make_unique<MappingFE<3>>(FE_SimplexP<3>(1));
+        fe      = mixed ? std::make_unique<FESystem<3>>(FE_SimplexP<3>(k),
+                                                   3,
+                                                   FE_SimplexP<3>(k - 1),
+                                                   1) :
+                          std::make_unique<FESystem<3>>(FE_SimplexP<3>(k), 3);
+        cell_data_fe    = std::make_unique<FESystem<3>>(FE_SimplexDGP<3>(0),
+                                                     cell_field_names.size());
+        quadrature      = QGaussSimplex<3>(std::min(n_gauss, 4u));
+        face_quadrature = QGaussSimplex<2>(std::min(n_gauss, 4u));
+        description     = std::string(mixed ? "P" : "P") +
+                      std::to_string(k) + (mixed ? "/P" + std::to_string(k - 1) : "") +
+                      " tetrahedra";
+      }
+    else
+      {
+        mapping = std::make_unique<MappingQ<3>>(k);
+        fe = mixed ? std::make_unique<FESystem<3>>(FE_Q<3>(k), 3, FE_Q<3>(k - 1), 1) :
+                     std::make_unique<FESystem<3>>(FE_Q<3>(k), 3);
+        cell_data_fe    = std::make_unique<FESystem<3>>(FE_DGQ<3>(0),
+                                                     cell_field_names.size());
+        quadrature      = QGauss<3>(n_gauss);
+        face_quadrature = QGauss<2>(n_gauss);
+        description     = "Q" + std::to_string(k) +
+                      (mixed ? "/Q" + std::to_string(k - 1) : "") +
+                      " hexahedra";
+      }
+    if (scene.materials.incompressibility == Incompressibility::penalty)
+      description += ", volumetric penalty";
+  }
+
+  void
+  Solid::setup()
+  {
+    make_mesh(scene.mesh, triangulation);
+    scene.boundary_conditions.check_against(triangulation);
+    make_finite_element();
+
+    dof_handler.distribute_dofs(*fe);
+    cell_data_dof_handler.distribute_dofs(*cell_data_fe);
+
+    zero_constraints.clear();
+    for (const auto &[id, mask] : scene.boundary_conditions.dirichlet)
+      {
+        std::vector<bool> component_mask(fe->n_components(), false);
+        for (unsigned int d = 0; d < 3; ++d)
+          component_mask[d] = mask[d];
+        VectorTools::interpolate_boundary_values(*mapping,
+                                                 dof_handler,
+                                                 id,
+                                                 Functions::ZeroFunction<3>(
+                                                   fe->n_components()),
+                                                 zero_constraints,
+                                                 ComponentMask(component_mask));
+      }
+    zero_constraints.close();
+
+    DynamicSparsityPattern dsp(dof_handler.n_dofs());
+    DoFTools::make_sparsity_pattern(dof_handler, dsp, zero_constraints, false);
+    sparsity_pattern.copy_from(dsp);
+    system_matrix.reinit(sparsity_pattern);
+    solution.reinit(dof_handler.n_dofs());
+
+    setup_quadrature_point_data();
+    locate_points();
+
+    std::vector<std::string> columns = {"step",
+                                        "time",
+                                        "newton_iterations",
+                                        "initial_residual",
+                                        "final_residual"};
+    for (const auto &[label, x] : scene.output.points)
+      for (const char *c : {":x", ":y", ":z"})
+        columns.push_back(label + c);
+    statistics.set_columns(columns);
+  }
+
+  void
+  Solid::setup_quadrature_point_data()
+  {
+    FEValues<3> fe_values(*mapping, *fe, quadrature, update_quadrature_points);
+    quadrature_point_data.initialize(triangulation.begin_active(),
+                                     triangulation.end(),
+                                     quadrature.size());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        const auto data = quadrature_point_data.get_data(cell);
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          data[q]->fibre = fibres.direction(fe_values.quadrature_point(q));
+      }
+  }
+
+  void
+  Solid::locate_points()
+  {
+    located_points.clear();
+    for (const auto &[label, x] : scene.output.points)
+      {
+        LocatedPoint located;
+        try
+          {
+            const auto found =
+              GridTools::find_active_cell_around_point(*mapping, triangulation, x);
+            located.cell = typename DoFHandler<3>::active_cell_iterator(
+              &triangulation, found.first->level(), found.first->index(), &dof_handler);
+            located.reference_point = found.second;
+          }
+        catch (...)
+          {
+            std::ostringstream where;
+            where << x;
+            AssertThrow(false,
+                        ExcMessage("Postprocessing/Points: the point '" + label +
+                                   "' (" + where.str() +
+                                   ") lies outside the mesh."));
+          }
+        located_points.push_back(located);
+      }
+  }
+
+  std::vector<Point<3>>
+  Solid::point_positions() const
+  {
+    std::vector<Point<3>> positions;
+    for (const auto &located : located_points)
+      {
+        FEValues<3> fe_values(*mapping,
+                              *fe,
+                              Quadrature<3>(located.reference_point),
+                              update_values | update_quadrature_points);
+        fe_values.reinit(located.cell);
+        std::vector<Tensor<1, 3>> u(1);
+        fe_values[FEValuesExtractors::Vector(0)].get_function_values(solution, u);
+        positions.push_back(fe_values.quadrature_point(0) + u[0]);
+      }
+    return positions;
+  }
+
+  void
+  Solid::apply_dirichlet_values(const double t)
+  {
+    dirichlet_displacement->set_time(t);
+    const DirichletFunction u_D(*dirichlet_displacement, fe->n_components());
+    AffineConstraints<double> constraints;
+    for (const auto &[id, mask] : scene.boundary_conditions.dirichlet)
+      {
+        std::vector<bool> component_mask(fe->n_components(), false);
+        for (unsigned int d = 0; d < 3; ++d)
+          component_mask[d] = mask[d];
+        VectorTools::interpolate_boundary_values(
+          *mapping, dof_handler, id, u_D, constraints, ComponentMask(component_mask));
+      }
+    constraints.close();
+    constraints.distribute(solution);
+  }
+
+  // Residual and tangent of one cell (doc/equations.md, eqs. 1.3 and 4.1):
+  //   R_i = int P : grad N_i dV [+ int (J - 1) N^p_i dV]
+  //         + int p cof(F) N . N_i dA,
+  // with the derivative of P from the quadrature-point kernel.
+  void
+  Solid::local_assemble(const typename DoFHandler<3>::active_cell_iterator &cell,
+                        ScratchData                                         &scratch,
+                        CopyData                                            &copy,
+                        const Vector<double>                                &u,
+                        const double                                         t,
+                        const bool tangent) const
+  {
+    const unsigned int dofs_per_cell = fe->n_dofs_per_cell();
+    copy.cell_residual.reinit(dofs_per_cell);
+    if (tangent)
+      copy.cell_matrix.reinit(dofs_per_cell, dofs_per_cell);
+    copy.dof_indices.resize(dofs_per_cell);
+    cell->get_dof_indices(copy.dof_indices);
+
+    const FEValuesExtractors::Vector displacement(0);
+    const FEValuesExtractors::Scalar pressure_field(3);
+
+    FEValues<3> &fe_values = scratch.fe_values;
+    fe_values.reinit(cell);
+    fe_values[displacement].get_function_gradients(u, scratch.displacement_gradients);
+    if (mixed)
+      fe_values[pressure_field].get_function_values(u, scratch.pressure_values);
+
+    const auto qp_data = quadrature_point_data.get_data(cell);
+    const bool active  = scene.active_law.type != ActiveLawType::none;
+    if (active)
+      active_tension->set_time(t);
+
+    StressResponse               response;
+    std::vector<Tensor<2, 3>>    A_grad(dofs_per_cell); // g_i . A[c_i]
+    for (unsigned int q = 0; q < quadrature.size(); ++q)
+      {
+        const Tensor<2, 3> F =
+          unit_symmetric_tensor<3>() + scratch.displacement_gradients[q];
+        const Tensor<1, 3> &fibre = qp_data[q]->fibre;
+        passive_response(scene.materials,
+                         F,
+                         mixed ? scratch.pressure_values[q] : 0.,
+                         fibre,
+                         tangent,
+                         response);
+        if (active)
+          add_active_fibre_stress(
+            F, fibre, active_tension->value(fe_values.quadrature_point(q)), 0., tangent, response);
+
+        const double JxW = fe_values.JxW(q);
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          {
+            const unsigned int c_i = fe->system_to_component_index(i).first;
+            if (c_i < 3)
+              copy.cell_residual(i) +=
+                (response.P[c_i] * fe_values.shape_grad(i, q)) * JxW;
+            else
+              copy.cell_residual(i) +=
+                response.constraint * fe_values.shape_value(i, q) * JxW;
+          }
+        if (!tangent)
+          continue;
+
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          {
+            const unsigned int c_i = fe->system_to_component_index(i).first;
+            if (c_i < 3)
+              {
+                const Tensor<1, 3> g_i = fe_values.shape_grad(i, q);
+                for (unsigned int k = 0; k < 3; ++k)
+                  for (unsigned int L = 0; L < 3; ++L)
+                    {
+                      double sum = 0;
+                      for (unsigned int J = 0; J < 3; ++J)
+                        sum += g_i[J] * response.A[c_i][J][k][L];
+                      A_grad[i][k][L] = sum * JxW;
+                    }
+              }
+          }
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          {
+            const unsigned int c_i = fe->system_to_component_index(i).first;
+            for (unsigned int j = 0; j < dofs_per_cell; ++j)
+              {
+                const unsigned int c_j = fe->system_to_component_index(j).first;
+                if (c_i < 3 && c_j < 3)
+                  copy.cell_matrix(i, j) +=
+                    A_grad[i][c_j] * fe_values.shape_grad(j, q);
+                else if (c_i < 3)
+                  copy.cell_matrix(i, j) +=
+                    (response.dP_dp[c_i] * fe_values.shape_grad(i, q)) *
+                    fe_values.shape_value(j, q) * JxW;
+                else if (c_j < 3)
+                  copy.cell_matrix(i, j) +=
+                    (response.dP_dp[c_j] * fe_values.shape_grad(j, q)) *
+                    fe_values.shape_value(i, q) * JxW;
+              }
+          }
+      }
+
+    // Follower pressure on the faces that carry it.
+    if (scene.boundary_conditions.pressure_ids.empty() || !cell->at_boundary())
+      return;
+    pressure->set_time(t);
+    for (const unsigned int f : cell->face_indices())
+      {
+        if (!cell->face(f)->at_boundary() ||
+            scene.boundary_conditions.pressure_ids.count(
+              cell->face(f)->boundary_id()) == 0)
+          continue;
+        FEFaceValues<3> &fe_face_values = scratch.fe_face_values;
+        fe_face_values.reinit(cell, f);
+        fe_face_values[displacement].get_function_gradients(
+          u, scratch.face_displacement_gradients);
+        for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+          {
+            const Tensor<2, 3> F =
+              unit_symmetric_tensor<3>() + scratch.face_displacement_gradients[q];
+            const FollowerPressureResponse load =
+              follower_pressure(pressure->value(fe_face_values.quadrature_point(q)),
+                                F,
+                                fe_face_values.normal_vector(q),
+                                tangent);
+            const double JxW = fe_face_values.JxW(q);
+            for (unsigned int i = 0; i < dofs_per_cell; ++i)
+              {
+                const unsigned int c_i = fe->system_to_component_index(i).first;
+                if (c_i >= 3)
+                  continue;
+                const double N_i = fe_face_values.shape_value(i, q) * JxW;
+                copy.cell_residual(i) += load.traction[c_i] * N_i;
+                if (tangent)
+                  for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                    {
+                      const unsigned int c_j =
+                        fe->system_to_component_index(j).first;
+                      if (c_j < 3)
+                        copy.cell_matrix(i, j) +=
+                          (load.dtraction_dF[c_i][c_j] *
+                           fe_face_values.shape_grad(j, q)) *
+                          N_i;
+                    }
+              }
+          }
+      }
+  }
+
+  void
+  Solid::assemble(const Vector<double> &u,
+                  const double          t,
+                  Vector<double>       *residual,
+                  SparseMatrix<double> *matrix)
+  {
+    TimerOutput::Scope timer_section(timer,
+                                     matrix ? "Assemble Jacobian" :
+                                              "Assemble residual");
+    Vector<double> local_residual;
+    Vector<double> &rhs = residual ? *residual : local_residual;
+    rhs.reinit(dof_handler.n_dofs());
+    if (matrix)
+      *matrix = 0;
+
+    const bool tangent = matrix != nullptr;
+    WorkStream::run(
+      dof_handler.begin_active(),
+      dof_handler.end(),
+      [&](const typename DoFHandler<3>::active_cell_iterator &cell,
+          ScratchData                                         &scratch,
+          CopyData                                            &copy) {
+        local_assemble(cell, scratch, copy, u, t, tangent);
+      },
+      [&](const CopyData &copy) {
+        if (tangent)
+          zero_constraints.distribute_local_to_global(
+            copy.cell_matrix, copy.cell_residual, copy.dof_indices, *matrix, rhs);
+        else
+          zero_constraints.distribute_local_to_global(copy.cell_residual,
+                                                      copy.dof_indices,
+                                                      rhs);
+      },
+      ScratchData(*mapping, *fe, quadrature, face_quadrature),
+      CopyData());
+  }
+
+  NewtonReport
+  Solid::solve_time_step(const double t)
+  {
+    NewtonReport report;
+    apply_dirichlet_values(t);
+
+    Vector<double> residual;
+    assemble(solution, t, &residual, nullptr);
+    const double initial_residual = residual.linfty_norm();
+    const double tolerance =
+      std::max(scene.nonlinear_solver.kinsol.function_tolerance,
+               scene.nonlinear_solver.relative_tolerance * initial_residual);
+    report.residuals.push_back(initial_residual);
+    if (initial_residual <= tolerance)
+      {
+        report.converged = true;
+        return report;
+      }
+    report.residuals.clear();
+
+    auto data               = scene.nonlinear_solver.kinsol;
+    data.function_tolerance = tolerance;
+    SUNDIALS::KINSOL<Vector<double>> kinsol(data);
+    kinsol.reinit_vector = [&](Vector<double> &v) { v.reinit(dof_handler.n_dofs()); };
+    kinsol.residual = [&](const Vector<double> &u, Vector<double> &F) {
+      try
+        {
+          assemble(u, t, &F, nullptr);
+        }
+      catch (const std::exception &)
+        {
+          return 1; // recoverable: e.g. an inverted element in a trial state
+        }
+      return 0;
+    };
+    kinsol.setup_jacobian = [&](const Vector<double> &u, const Vector<double> &F) {
+      report.residuals.push_back(F.linfty_norm());
+      assemble(u, t, nullptr, &system_matrix);
+      TimerOutput::Scope timer_section(timer, "Factorise (UMFPACK)");
+      jacobian_factorization.factorize(system_matrix);
+      return 0;
+    };
+    kinsol.solve_with_jacobian =
+      [&](const Vector<double> &rhs, Vector<double> &dst, const double) {
+        TimerOutput::Scope timer_section(timer, "Solve (UMFPACK)");
+        jacobian_factorization.vmult(dst, rhs);
+        return 0;
+      };
+
+    const Vector<double> start = solution;
+    try
+      {
+        report.iterations = kinsol.solve(solution);
+        // Release builds of KINSOL do not report failure: check it here.
+        assemble(solution, t, &residual, nullptr);
+        const double final_residual = residual.linfty_norm();
+        report.residuals.push_back(final_residual);
+        report.converged = std::isfinite(final_residual) && final_residual <= tolerance;
+      }
+    catch (const std::exception &)
+      {
+        report.converged = false;
+      }
+    if (!report.converged)
+      solution = start;
+    return report;
+  }
+
+  std::vector<double>
+  Solid::statistics_values(const double t, const NewtonReport &report) const
+  {
+    std::vector<double> values = {0.,
+                                  t,
+                                  double(report.iterations),
+                                  report.residuals.front(),
+                                  report.residuals.back()};
+    for (const Point<3> &x : point_positions())
+      for (unsigned int d = 0; d < 3; ++d)
+        values.push_back(x[d]);
+    return values;
+  }
+
+  void
+  Solid::output_results(const unsigned int step, const double t)
+  {
+    TimerOutput::Scope timer_section(timer, "Output");
+    // Cell averages of the quadrature-point fields (DG0).
+    const std::vector<std::string> &names = cell_field_names;
+    Vector<double> cell_fields(cell_data_dof_handler.n_dofs());
+    FEValues<3> fe_values(*mapping, *fe, quadrature, update_gradients |
+                                                       update_values |
+                                                       update_JxW_values |
+                                                       update_quadrature_points);
+    std::vector<Tensor<2, 3>> grad_u(quadrature.size());
+    std::vector<double>       p(quadrature.size(), 0.);
+    std::vector<types::global_dof_index> cell_dofs(cell_data_fe->n_dofs_per_cell());
+    active_tension->set_time(t);
+    auto data_cell = cell_data_dof_handler.begin_active();
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(solution, grad_u);
+        if (mixed)
+          fe_values[FEValuesExtractors::Scalar(3)].get_function_values(solution, p);
+        const auto     qp_data = quadrature_point_data.get_data(cell);
+        Vector<double> average(names.size());
+        double         volume = 0;
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            const Tensor<2, 3> F = unit_symmetric_tensor<3>() + grad_u[q];
+            const Tensor<1, 3> &fibre = qp_data[q]->fibre;
+            StressResponse      response;
+            passive_response(scene.materials, F, p[q], fibre, false, response);
+            if (scene.active_law.type != ActiveLawType::none)
+              add_active_fibre_stress(
+                F, fibre, active_tension->value(fe_values.quadrature_point(q)), 0., false, response);
+            const double JxW = fe_values.JxW(q);
+            for (unsigned int d = 0; d < 3; ++d)
+              average[d] += fibre[d] * JxW;
+            average[3] += determinant(F) * JxW;
+            average[4] += fibre_strain(F, fibre) * JxW;
+            average[5] += fibre_cauchy_stress(F, response.P, fibre) * JxW;
+            volume += JxW;
+          }
+        data_cell->get_dof_indices(cell_dofs);
+        for (unsigned int c = 0; c < names.size(); ++c)
+          cell_fields(cell_dofs[c]) = average[c] / volume;
+        ++data_cell;
+      }
+
+    DataOut<3> data_out;
+    std::vector<std::string> solution_names(3, "displacement");
+    std::vector<DataComponentInterpretation::DataComponentInterpretation>
+      interpretation(3, DataComponentInterpretation::component_is_part_of_vector);
+    if (mixed)
+      {
+        solution_names.emplace_back("pressure");
+        interpretation.push_back(DataComponentInterpretation::component_is_scalar);
+      }
+    data_out.add_data_vector(dof_handler, solution, solution_names, interpretation);
+    std::vector<DataComponentInterpretation::DataComponentInterpretation>
+      cell_interpretation(3, DataComponentInterpretation::component_is_part_of_vector);
+    cell_interpretation.resize(names.size(),
+                               DataComponentInterpretation::component_is_scalar);
+    data_out.add_data_vector(cell_data_dof_handler, cell_fields, names, cell_interpretation);
+
+    const bool simplex = triangulation.all_reference_cells_are_simplex();
+    DataOutBase::VtkFlags flags;
+    flags.write_higher_order_cells = !simplex;
+    data_out.set_flags(flags);
+    data_out.build_patches(*mapping, simplex ? 1 : scene.finite_element.degree);
+
+    const std::string name = "solution-" + Utilities::int_to_string(step, 5) + ".vtu";
+    std::ofstream     vtu(scene.output.directory + "/" + name);
+    AssertThrow(vtu.good(),
+                ExcMessage("Cannot write " + scene.output.directory + "/" + name + "."));
+    data_out.write_vtu(vtu);
+    pvd_records.emplace_back(t, name);
+    std::ofstream pvd(scene.output.directory + "/solution.pvd");
+    DataOutBase::write_pvd_record(pvd, pvd_records);
+  }
+
+  void
+  Solid::run()
+  {
+    std::cout << "sarcomere: " << description << ", "
+              << triangulation.n_active_cells() << " cells, "
+              << dof_handler.n_dofs() << " DoFs" << std::endl;
+    std::filesystem::create_directories(scene.output.directory);
+    const std::string statistics_file = scene.output.directory + "/statistics.csv";
+
+    Timer        wall_clock;
+    double       t        = 0;
+    double       dt       = scene.time.time_step;
+    unsigned int step     = 0;
+    unsigned int n_newton = 0;
+    unsigned int cuts     = 0;
+    const double end_time = scene.time.end_time;
+    if (scene.output.write_vtu)
+      output_results(0, 0.);
+    while (t < end_time * (1 - 1e-12))
+      {
+        const double t_new = std::min(t + dt, end_time);
+        const NewtonReport report = solve_time_step(t_new);
+        if (!report.converged)
+          {
+            AssertThrow(cuts < scene.time.max_step_cuts,
+                        ExcMessage("Newton's method did not converge at t = " +
+                                   std::to_string(t_new) + " after " +
+                                   std::to_string(cuts) +
+                                   " step cuts (Time/Maximum step cuts); last "
+                                   "residual " +
+                                   std::to_string(report.residuals.back()) + "."));
+            ++cuts;
+            dt *= 0.5;
+            std::cout << "  step at t = " << t_new
+                      << " did not converge: halving the step to " << dt
+                      << std::endl;
+            continue;
+          }
+        t = t_new;
+        ++step;
+        cuts = 0;
+        dt   = std::min(2 * dt, scene.time.time_step);
+        n_newton += report.iterations;
+
+        std::cout << "step " << std::setw(4) << step << "  t = " << std::setw(10)
+                  << std::setprecision(6) << t << "  Newton " << std::setw(2)
+                  << report.iterations << "  |R|:";
+        for (const double r : report.residuals)
+          std::cout << ' ' << std::scientific << std::setprecision(1) << r;
+        std::cout << std::defaultfloat << std::endl;
+
+        std::vector<double> values = statistics_values(t, report);
+        values[0] = step;
+        statistics.add_row(values, statistics_file);
+        if (scene.output.write_vtu &&
+            (step % scene.output.interval == 0 || t >= end_time * (1 - 1e-12)))
+          output_results(step, t);
+      }
+
+    std::cout << "summary: " << step << " steps, " << n_newton
+              << " Newton iterations" << std::endl;
+    const auto positions = point_positions();
+    for (unsigned int i = 0; i < positions.size(); ++i)
+      std::cout << "  point " << scene.output.points[i].first << ": "
+                << std::setprecision(7) << positions[i][0] << ' '
+                << positions[i][1] << ' ' << positions[i][2] << std::endl;
+    if (scene.output.print_timing)
+      std::cout << "  wall time " << std::setprecision(3) << wall_clock.wall_time()
+                << " s" << std::endl;
+  }
+} // namespace sarcomere

@@ -1,0 +1,8 @@
+# deal.II-style diff tests: NAME.cc or NAME.prm next to NAME.output.
+set(TEST_LIBRARIES sarcomere_lib)
+set(TEST_TARGET sarcomere)
+set(TEST_TIME_LIMIT 900)
+include_directories(${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+add_compile_definitions(SARCOMERE_EXECUTABLE="$<TARGET_FILE:sarcomere>"
+                        SARCOMERE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+deal_ii_pickup_tests()

@@ -1,0 +1,49 @@
+// Test support in the style of deal.II's own testsuite: deallog writes to a
+// file named `output`, which ctest compares with NAME.output using numdiff.
+#ifndef sarcomere_tests_h
+#define sarcomere_tests_h
+
+#include <deal.II/base/logstream.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <string>
+
+using namespace dealii;
+
+// Opens `output` and attaches deallog to it, without the time-dependent
+// prefixes; numbers are printed with `digits` significant digits.
+struct LogInitializer
+{
+  explicit LogInitializer(const unsigned int digits = 6)
+    : file("output")
+  {
+    file << std::setprecision(digits);
+    deallog.attach(file, /*print_job_id=*/false);
+    deallog.depth_console(0);
+  }
+  ~LogInitializer() { deallog.detach(); }
+  std::ofstream file;
+};
+
+// Runs the installed `sarcomere` executable with the given arguments and
+// returns its exit status; stdout and stderr go to `captured`.
+inline int
+run_sarcomere(const std::string &arguments, std::string &captured)
+{
+  const std::string command =
+    std::string(SARCOMERE_EXECUTABLE) + " " + arguments + " 2>&1";
+  FILE *pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr)
+    return -1;
+  std::array<char, 512> buffer;
+  captured.clear();
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr)
+    captured += buffer.data();
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+#endif
