@@ -37,3 +37,4 @@ deal_ii_setup_target(sarcomere)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(benchmarks)

@@ -20,7 +20,7 @@ struct LogInitializer
   explicit LogInitializer(const unsigned int digits = 6)
     : file("output")
   {
-    file << std::setprecision(digits);
+    deallog.precision(digits);
     deallog.attach(file, /*print_job_id=*/false);
     deallog.depth_console(0);
   }
@@ -44,6 +44,25 @@ run_sarcomere(const std::string &arguments, std::string &captured)
     captured += buffer.data();
   const int status = pclose(pipe);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+
+// Writes `content` to the file `name` in the working directory.
+inline void
+write_file(const std::string &name, const std::string &content)
+{
+  std::ofstream out(name);
+  out << content;
+}
+
+// Replaces every occurrence of `from` in `text` by `to`.
+inline std::string
+replace_all(std::string text, const std::string &from, const std::string &to)
+{
+  for (std::size_t pos = text.find(from); !from.empty() && pos != std::string::npos;
+       pos = text.find(from, pos + to.size()))
+    text.replace(pos, from.size(), to);
+  return text;
 }
 
 #endif

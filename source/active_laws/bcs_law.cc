@@ -5,6 +5,8 @@
 
 #include <sarcomere/active_laws/bcs_law.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -38,7 +40,7 @@ namespace sarcomere
         {
           // Series phi_3 = sum_j (-x)^j / (j+3)!, then the recurrence
           // phi_k = 1/k! - x phi_{k+1}, which is stable for x < 1.
-          constexpr unsigned int n_terms = 18;
+          constexpr unsigned int n_terms      = 18;
           static const auto      coefficients = []() {
             std::array<double, n_terms> c{};
             double                      factorial = 6.; // 3!
@@ -72,21 +74,39 @@ namespace sarcomere
     }
 
     // kc and tau_c at t_{n+1} as functions of the mean contractile rate
-    // v = (ec_{n+1} - ec_n)/dt, and d tau_c / dv.
+    // v = (ec_{n+1} - ec_n)/dt, and d tau_c/dv = dtension_dv + s dtension_ds,
+    // where s = d|v|/dv (+-1; 0 at v = 0 gives the mean of the one-sided
+    // derivatives).
     struct Kinetics
     {
       double stiffness;
       double tension;
       double dtension_dv;
+      double dtension_ds;
     };
 
-    // R(ec_{n+1}) of (BE4)/(MP4) and its derivative, at ec_n + delta.
+    // R(ec_{n+1}) of (BE4)/(MP4) at ec_n + delta, and its derivative
+    // dR/d ec = dresidual + s dresidual_ds; dresidual_plus_Es is dresidual
+    // + Es, computed without cancellation.
     struct ResidualValue
     {
       double   residual;
-      double   dresidual;         // dR/d ec
-      double   dresidual_plus_Es; // dR/d ec + Es, without cancellation
+      double   dresidual;
+      double   dresidual_plus_Es;
+      double   dresidual_ds;
       Kinetics kinetics;
+
+      double
+      derivative(const double s) const
+      {
+        return dresidual + s * dresidual_ds;
+      }
+
+      double
+      derivative_plus_Es(const double s) const
+      {
+        return dresidual_plus_Es + s * dresidual_ds;
+      }
     };
 
     // Everything of one step that does not depend on ec_{n+1}.
@@ -106,27 +126,24 @@ namespace sarcomere
         , dt(dt)
         , abs_u(command.abs_u)
         , stiffness_source(dt * parameters.n0 * parameters.k0 * command.pos_u)
-        , tension_source(dt * parameters.n0 * parameters.sigma0 *
-                         command.pos_u)
-        , old_stress(parameters.Es * (old.fibre_strain - old.contractile_strain))
+        , tension_source(dt * parameters.n0 * parameters.sigma0 * command.pos_u)
+        , old_stress(parameters.Es *
+                     (old.fibre_strain - old.contractile_strain))
       {
         if (scheme == BCSTimeScheme::midpoint && parameters.series_element)
           {
             // (MP3): exponential trapezoidal rule for mu dec/dt = Es(e1D-ec)
             // - tau, with z = dt Es / mu.
-            const PhiFunctions psi = phi_functions(dt * prm.Es / prm.mu);
-            psi1_over_psi2         = psi.phi1 / psi.phi2;
-            inverse_compliance     = prm.mu / (dt * psi.phi2);
-            Es_minus_inverse_compliance =
-              -prm.mu * psi.phi1 / (dt * psi.phi2);
+            const PhiFunctions psi      = phi_functions(dt * prm.Es / prm.mu);
+            psi1_over_psi2              = psi.phi1 / psi.phi2;
+            inverse_compliance          = prm.mu / (dt * psi.phi2);
+            Es_minus_inverse_compliance = -prm.mu * psi.phi1 / (dt * psi.phi2);
           }
       }
 
-      // (BE1)-(BE2) or (MP1)-(MP2). d|v|/dv is passed explicitly so that the
-      // one-sided derivatives at v = 0 are available; 0 there gives their
-      // mean.
+      // (BE1)-(BE2) or (MP1)-(MP2).
       Kinetics
-      kinetics(const double v, const double dabs_v) const
+      kinetics(const double v) const
       {
         const double rate = abs_u + prm.alpha * std::abs(v); // |u|+a|dec/dt|
         Kinetics     k;
@@ -134,15 +151,14 @@ namespace sarcomere
           {
             // (BE1): kc (1 + dt b) = kc_n + dt n0 k0 |u|+,
             // (BE2): tau (1 + dt b) = tau_n + dt kc v + dt n0 sigma0 |u|+.
-            const double D      = 1. + dt * rate;
-            const double dD     = dt * prm.alpha * dabs_v;
-            k.stiffness         = (old.stiffness + stiffness_source) / D;
-            const double dstiff = -k.stiffness * dD / D;
-            const double N =
-              old.tension + tension_source + dt * k.stiffness * v;
-            const double dN = dt * (k.stiffness + v * dstiff);
-            k.tension       = N / D;
-            k.dtension_dv   = (dN - k.tension * dD) / D;
+            const double D = 1. + dt * rate;
+            k.stiffness    = (old.stiffness + stiffness_source) / D;
+            k.tension =
+              (old.tension + tension_source + dt * k.stiffness * v) / D;
+            // d/dv with dD/dv = dt alpha s, dkc/dv = -kc (dD/dv) / D.
+            k.dtension_dv = dt * k.stiffness / D;
+            k.dtension_ds =
+              -dt * prm.alpha * (dt * v * k.stiffness / D + k.tension) / D;
           }
         else
           {
@@ -151,21 +167,21 @@ namespace sarcomere
             //   kc  = kc_n E + phi1 dt n0 k0 |u|+,
             //   tau = tau_n E + phi1 dt n0 sigma0 |u|+
             //         + dt v (kc_n E + (phi1 - phi2) dt n0 k0 |u|+).
-            const double       x  = dt * rate;
-            const double       dx = dt * prm.alpha * dabs_v;
-            const PhiFunctions f  = phi_functions(x);
+            const double       x = dt * rate; // dx/dv = dt alpha s
+            const PhiFunctions f = phi_functions(x);
             k.stiffness = old.stiffness * f.E + f.phi1 * stiffness_source;
             const double Q =
               old.stiffness * f.E + (f.phi1 - f.phi2) * stiffness_source;
             const double dQ_dx =
               -old.stiffness * f.E +
               (2. * f.phi2 - f.phi1 - 2. * f.phi3) * stiffness_source;
-            k.tension = old.tension * f.E + f.phi1 * tension_source + dt * v * Q;
-            k.dtension_dv =
+            k.tension =
+              old.tension * f.E + f.phi1 * tension_source + dt * v * Q;
+            k.dtension_dv = dt * Q;
+            k.dtension_ds =
+              dt * prm.alpha *
               (-old.tension * f.E + (f.phi2 - f.phi1) * tension_source +
-               dt * v * dQ_dx) *
-                dx +
-              dt * Q;
+               dt * v * dQ_dx);
           }
         return k;
       }
@@ -174,12 +190,13 @@ namespace sarcomere
       // (MP4): R = Es (e1D - e1D_n) - (tau - tau_n)
       //            + (psi1/psi2) (sigma_n - tau_n) - (mu/(dt psi2)) (ec-ec_n).
       ResidualValue
-      residual(const double delta, const double dabs_v) const
+      residual(const double delta) const
       {
         ResidualValue r;
-        const double  v = delta / dt;
-        r.kinetics      = kinetics(v, dabs_v);
+        const double  v       = delta / dt;
+        r.kinetics            = kinetics(v);
         const double dtau_dec = r.kinetics.dtension_dv / dt;
+        r.dresidual_ds        = -r.kinetics.dtension_ds / dt;
         if (scheme == BCSTimeScheme::backward_euler)
           {
             r.residual = prm.Es * (e1d - old.contractile_strain - delta) -
@@ -228,15 +245,15 @@ namespace sarcomere
   void
   BCSParameters::check() const
   {
-    const auto require = [](const bool         condition,
-                            const char        *name,
-                            const char        *requirement,
-                            const double       value) {
+    const auto require = [](const bool   condition,
+                            const char  *name,
+                            const char  *requirement,
+                            const double value) {
       if (!condition)
         {
           std::ostringstream text;
-          text << "BCS law: " << name << " must be " << requirement
-               << " (got " << value << ")";
+          text << "BCS law: " << name << " must be " << requirement << " (got "
+               << value << ")";
           AssertThrow(false, ExcMessage(text.str()));
         }
     };
@@ -286,8 +303,8 @@ namespace sarcomere
   {
     AssertThrow(dt > 0, ExcMessage("BCS law: the time step must be > 0"));
     const LocalProblem problem(parameters, scheme, old, e1d_new, command, dt);
-    const double       delta = contractile_strain - old.contractile_strain;
-    return problem.residual(delta, sign(delta)).residual;
+    return problem.residual(contractile_strain - old.contractile_strain)
+      .residual;
   }
 
 
@@ -309,9 +326,10 @@ namespace sarcomere
         // (B4): rigid series element, ec = e1D, sigma = tau + mu v with the
         // mean rate v = (e1D - e1D_n)/dt. No local solve.
         const double   v = (e1d_new - old.fibre_strain) / dt;
-        const Kinetics k = problem.kinetics(v, sign(v));
+        const Kinetics k = problem.kinetics(v);
         response.stress  = k.tension + parameters.mu * v;
-        response.dstress_dstrain          = (k.dtension_dv + parameters.mu) / dt;
+        response.dstress_dstrain =
+          (k.dtension_dv + sign(v) * k.dtension_ds + parameters.mu) / dt;
         response.state.stiffness          = k.stiffness;
         response.state.tension            = k.tension;
         response.state.contractile_strain = e1d_new;
@@ -322,35 +340,37 @@ namespace sarcomere
     // decreasing, smooth except at delta = 0 (the kink of |dec/dt|): the
     // sign of R(ec_n) gives the branch (the sign of dec/dt), on which a
     // Newton iteration safeguarded by a bracket [lower, upper] is run.
-    const ResidualValue at_zero   = problem.residual(0., 0.);
-    const double        tolerance = relative_tolerance *
-                             problem.residual_scale(at_zero.kinetics.tension);
+    const ResidualValue at_zero = problem.residual(0.);
+    const double        tolerance =
+      relative_tolerance * problem.residual_scale(at_zero.kinetics.tension);
+    AssertThrow(std::isfinite(at_zero.residual) && std::isfinite(tolerance),
+                ExcBCSLocalSolveFailed(e1d_new, dt, at_zero.residual, 0));
     double        delta   = 0.;
+    double        s       = 0.; // d|v|/dv at the current iterate
     ResidualValue current = at_zero;
-    if (std::abs(at_zero.residual) > tolerance)
+    if (!(std::abs(at_zero.residual) <= tolerance))
       {
-        const double branch = sign(at_zero.residual);
-        double       lower  = -std::numeric_limits<double>::infinity();
-        double       upper  = std::numeric_limits<double>::infinity();
-        (branch > 0 ? lower : upper) = 0.;
+        s            = sign(at_zero.residual); // branch: one-sided at 0
+        double lower = -std::numeric_limits<double>::infinity();
+        double upper = std::numeric_limits<double>::infinity();
+        (s > 0 ? lower : upper) = 0.;
         // Natural size of the increment (tau frozen), for bracket expansion.
         const double reference_step =
           std::abs(at_zero.residual) / (parameters.Es + parameters.mu / dt);
-        current = problem.residual(0., branch); // one-sided derivative
-
         while (!(std::abs(current.residual) <= tolerance))
           {
             AssertThrow(response.local_iterations < max_iterations &&
                           std::isfinite(current.residual),
-                        ExcBCSLocalSolveFailed(
-                          e1d_new,
-                          dt,
-                          std::abs(current.residual) /
-                            problem.residual_scale(at_zero.kinetics.tension),
-                          response.local_iterations));
+                        ExcBCSLocalSolveFailed(e1d_new,
+                                               dt,
+                                               std::abs(current.residual) /
+                                                 problem.residual_scale(
+                                                   at_zero.kinetics.tension),
+                                               response.local_iterations));
 
-            double next = delta - current.residual / current.dresidual;
-            if (!(current.dresidual < 0.) || !(next > lower && next < upper))
+            const double dR   = current.derivative(s);
+            double       next = delta - current.residual / dR;
+            if (!(dR < 0.) || !(next > lower && next < upper))
               {
                 // Newton left the bracket (or R' >= 0): bisect, or expand
                 // towards the side on which the root lies.
@@ -363,16 +383,16 @@ namespace sarcomere
               }
             const double step = next - delta;
             delta             = next;
-            current           = problem.residual(delta, sign(delta));
+            s                 = sign(delta);
+            current           = problem.residual(delta);
             ++response.local_iterations;
             if (current.residual > 0.)
               lower = delta;
             else if (current.residual < 0.)
               upper = delta;
             // The increment is resolved to round-off: nothing left to gain.
-            if (std::abs(step) <=
-                  4. * std::numeric_limits<double>::epsilon() *
-                    std::abs(delta) &&
+            if (std::abs(step) <= 4. * std::numeric_limits<double>::epsilon() *
+                                    std::abs(delta) &&
                 std::abs(current.residual) <= 1e3 * tolerance)
               break;
           }
@@ -380,9 +400,10 @@ namespace sarcomere
 
     // Consistent tangent by the implicit function theorem: dR/de1D = Es, so
     // d ec/d e1D = -Es / R' and d sigma/d e1D = Es (1 + Es / R') (T).
-    response.stress = parameters.Es * (e1d_new - old.contractile_strain - delta);
+    response.stress =
+      parameters.Es * (e1d_new - old.contractile_strain - delta);
     response.dstress_dstrain =
-      parameters.Es * current.dresidual_plus_Es / current.dresidual;
+      parameters.Es * current.derivative_plus_Es(s) / current.derivative(s);
     response.state.stiffness          = current.kinetics.stiffness;
     response.state.tension            = current.kinetics.tension;
     response.state.contractile_strain = old.contractile_strain + delta;

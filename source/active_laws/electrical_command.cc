@@ -108,15 +108,14 @@ namespace sarcomere
     double depolarized_fraction;
     if (t1 > t0)
       {
-        const double d =
-          depolarized_time(t1,
-                           depolarization_time,
-                           action_potential_duration,
-                           heart_period) -
-          depolarized_time(t0,
-                           depolarization_time,
-                           action_potential_duration,
-                           heart_period);
+        const double d = depolarized_time(t1,
+                                          depolarization_time,
+                                          action_potential_duration,
+                                          heart_period) -
+                         depolarized_time(t0,
+                                          depolarization_time,
+                                          action_potential_duration,
+                                          heart_period);
         depolarized_fraction = std::min(std::max(d / (t1 - t0), 0.), 1.);
       }
     else

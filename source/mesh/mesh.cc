@@ -105,12 +105,28 @@ namespace sarcomere
                                                 parameters.upper_corner,
                                                 /*colorize=*/true);
     else if (parameters.type == "box tetrahedra")
-      GridGenerator::subdivided_hyper_rectangle_with_simplices(
-        triangulation,
-        parameters.subdivisions,
-        parameters.lower_corner,
-        parameters.upper_corner,
-        /*colorize=*/true);
+      {
+        GridGenerator::subdivided_hyper_rectangle_with_simplices(
+          triangulation,
+          parameters.subdivisions,
+          parameters.lower_corner,
+          parameters.upper_corner);
+        // deal.II 9.4 does not colorize simplex boxes: set the ids of the
+        // hexahedral box from the face centres.
+        const Tensor<1, 3> size =
+          parameters.upper_corner - parameters.lower_corner;
+        for (const auto &face : triangulation.active_face_iterators())
+          if (face->at_boundary())
+            for (unsigned int d = 0; d < 3; ++d)
+              {
+                const double x = face->center()[d];
+                if (std::abs(x - parameters.lower_corner[d]) < 1e-10 * size[d])
+                  face->set_boundary_id(2 * d);
+                else if (std::abs(x - parameters.upper_corner[d]) <
+                         1e-10 * size[d])
+                  face->set_boundary_id(2 * d + 1);
+              }
+      }
     else
       {
         std::ifstream in(parameters.file_name);

@@ -233,23 +233,26 @@ namespace sarcomere
     for (const auto &[label, x] : scene.output.points)
       {
         LocatedPoint located;
+        bool         found_cell = false;
         try
           {
             const auto found =
               GridTools::find_active_cell_around_point(*mapping, triangulation, x);
-            located.cell = typename DoFHandler<3>::active_cell_iterator(
-              &triangulation, found.first->level(), found.first->index(), &dof_handler);
-            located.reference_point = found.second;
+            found_cell = found.first.state() == IteratorState::valid;
+            if (found_cell)
+              {
+                located.cell = typename DoFHandler<3>::active_cell_iterator(
+                  &triangulation, found.first->level(), found.first->index(), &dof_handler);
+                located.reference_point = found.second;
+              }
           }
         catch (...)
-          {
-            std::ostringstream where;
-            where << x;
-            AssertThrow(false,
-                        ExcMessage("Postprocessing/Points: the point '" + label +
-                                   "' (" + where.str() +
-                                   ") lies outside the mesh."));
-          }
+          {}
+        std::ostringstream where;
+        where << x;
+        AssertThrow(found_cell,
+                    ExcMessage("Postprocessing/Points: the point '" + label +
+                               "' (" + where.str() + ") lies outside the mesh."));
         located_points.push_back(located);
       }
   }
@@ -272,8 +275,8 @@ namespace sarcomere
     return positions;
   }
 
-  void
-  Solid::apply_dirichlet_values(const double t)
+  AffineConstraints<double>
+  Solid::dirichlet_constraints(const double t) const
   {
     dirichlet_displacement->set_time(t);
     const DirichletFunction u_D(*dirichlet_displacement, fe->n_components());
@@ -287,7 +290,7 @@ namespace sarcomere
           *mapping, dof_handler, id, u_D, constraints, ComponentMask(component_mask));
       }
     constraints.close();
-    constraints.distribute(solution);
+    return constraints;
   }
 
   // Residual and tangent of one cell (doc/equations.md, eqs. 1.3 and 4.1):
@@ -439,11 +442,14 @@ namespace sarcomere
   }
 
   void
-  Solid::assemble(const Vector<double> &u,
-                  const double          t,
-                  Vector<double>       *residual,
-                  SparseMatrix<double> *matrix)
+  Solid::assemble(const Vector<double>            &u,
+                  const double                     t,
+                  Vector<double>                  *residual,
+                  SparseMatrix<double>            *matrix,
+                  const AffineConstraints<double> *constraints_in)
   {
+    const AffineConstraints<double> &constraints =
+      constraints_in ? *constraints_in : zero_constraints;
     TimerOutput::Scope timer_section(timer,
                                      matrix ? "Assemble Jacobian" :
                                               "Assemble residual");
@@ -464,12 +470,12 @@ namespace sarcomere
       },
       [&](const CopyData &copy) {
         if (tangent)
-          zero_constraints.distribute_local_to_global(
+          constraints.distribute_local_to_global(
             copy.cell_matrix, copy.cell_residual, copy.dof_indices, *matrix, rhs);
         else
-          zero_constraints.distribute_local_to_global(copy.cell_residual,
-                                                      copy.dof_indices,
-                                                      rhs);
+          constraints.distribute_local_to_global(copy.cell_residual,
+                                                 copy.dof_indices,
+                                                 rhs);
       },
       ScratchData(*mapping, *fe, quadrature, face_quadrature),
       CopyData());
@@ -478,10 +484,35 @@ namespace sarcomere
   NewtonReport
   Solid::solve_time_step(const double t)
   {
-    NewtonReport report;
-    apply_dirichlet_values(t);
+    NewtonReport         report;
+    const Vector<double> start = solution;
+    Vector<double>       residual;
 
-    Vector<double> residual;
+    // Predictor for a change of the Dirichlet values g: one linearised step
+    //   K_ff du_f = -R_f - K_fc du_c,  du_c = g(t) - u_c,
+    // which spreads the boundary increment into the interior (setting
+    // only the boundary values could invert the boundary cells).
+    {
+      AffineConstraints<double> increment = dirichlet_constraints(t);
+      double                    change    = 0;
+      for (const auto &line : increment.get_lines())
+        {
+          // Store -du_c: the copier forms R_f - K_fc (-du_c).
+          const double du_c = line.inhomogeneity - solution(line.index);
+          increment.set_inhomogeneity(line.index, -du_c);
+          change = std::max(change, std::abs(du_c));
+        }
+      if (change > 0)
+        {
+          assemble(solution, t, &residual, &system_matrix, &increment);
+          Vector<double> minus_du(solution.size());
+          jacobian_factorization.factorize(system_matrix);
+          jacobian_factorization.vmult(minus_du, residual);
+          increment.distribute(minus_du);
+          solution -= minus_du;
+        }
+    }
+
     assemble(solution, t, &residual, nullptr);
     const double initial_residual = residual.linfty_norm();
     const double tolerance =
@@ -491,6 +522,11 @@ namespace sarcomere
     if (initial_residual <= tolerance)
       {
         report.converged = true;
+        return report;
+      }
+    if (!std::isfinite(initial_residual))
+      {
+        solution = start;
         return report;
       }
     report.residuals.clear();
@@ -524,7 +560,6 @@ namespace sarcomere
         return 0;
       };
 
-    const Vector<double> start = solution;
     try
       {
         report.iterations = kinsol.solve(solution);

@@ -56,9 +56,9 @@ namespace sarcomere
 
   struct BCSResponse
   {
-    double   stress;          // sigma_1D at t_{n+1}
-    double   dstress_dstrain; // consistent d sigma_1D / d e1D (condensed)
-    BCSState state;           // trial state at t_{n+1}
+    double       stress;          // sigma_1D at t_{n+1}
+    double       dstress_dstrain; // consistent d sigma_1D / d e1D (condensed)
+    BCSState     state;           // trial state at t_{n+1}
     unsigned int local_iterations = 0; // Newton iterations of the ec solve
   };
 
@@ -74,8 +74,8 @@ namespace sarcomere
                  unsigned int,
                  << "BCS law: the local Newton iteration for ec did not "
                     "converge (e1D = "
-                 << arg1 << ", dt = " << arg2 << ", relative residual "
-                 << arg3 << " after " << arg4 << " iterations)");
+                 << arg1 << ", dt = " << arg2 << ", relative residual " << arg3
+                 << " after " << arg4 << " iterations)");
 
   /**
    * The BCS law, (B1)-(B4) of doc/bcs_time_discretisation.md:

@@ -66,12 +66,14 @@ namespace sarcomere
     solve_time_step(const double t);
 
     // Residual R(u; t) and, if `matrix` is given, its Jacobian dR/du, with
-    // the constrained rows set to identity. Public for tests.
+    // the constraints (by default the homogeneous Dirichlet ones) applied
+    // by AffineConstraints::distribute_local_to_global. Public for tests.
     void
-    assemble(const Vector<double> &u,
-             const double          t,
-             Vector<double>       *residual,
-             SparseMatrix<double> *matrix);
+    assemble(const Vector<double>            &u,
+             const double                     t,
+             Vector<double>                  *residual,
+             SparseMatrix<double>            *matrix,
+             const AffineConstraints<double> *constraints = nullptr);
 
     const DoFHandler<3> &
     get_dof_handler() const
@@ -102,9 +104,9 @@ namespace sarcomere
     std::vector<Point<3>>
     point_positions() const;
 
-    // Writes the inhomogeneous Dirichlet values at time t into the solution.
-    void
-    apply_dirichlet_values(const double t);
+    // The Dirichlet constraints with the prescribed values at time t.
+    AffineConstraints<double>
+    dirichlet_constraints(const double t) const;
 
   private:
     struct ScratchData;

@@ -1,0 +1,7 @@
+# Benchmarks of quadrature-point kernels; not run by ctest.
+add_executable(bcs_work_precision bcs_work_precision.cc)
+target_include_directories(bcs_work_precision
+                           PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(bcs_work_precision sarcomere_lib)
+target_compile_options(bcs_work_precision PRIVATE -Wall -Wextra)
+deal_ii_setup_target(bcs_work_precision)

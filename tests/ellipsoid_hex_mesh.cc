@@ -1,0 +1,239 @@
+// The hexahedral mesh of the Land 2015 truncated ellipsoid: sizes, boundary
+// vertices on their exact surfaces before and after refinement, MappingQ(2)
+// boundary points, positive Jacobians, the chart gradients, and the wall
+// volume against the closed form with its convergence under refinement.
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/manifold.h>
+#include <deal.II/grid/tria.h>
+
+#include <sarcomere/mesh/truncated_ellipsoid.h>
+
+#include <cmath>
+#include <map>
+
+#include "tests.h"
+
+using namespace sarcomere;
+
+namespace
+{
+  const TruncatedEllipsoid geometry;
+
+  // Distance of x from the surface with boundary id `id`, to first order in
+  // the (round-off) residual: |g| / |grad g| for the ellipsoids g = 0.
+  double
+  distance_from_surface(const Point<3> &x, const types::boundary_id id)
+  {
+    if (id == TruncatedEllipsoid::base_id)
+      return std::abs(x[2] - geometry.base_z);
+    const double t  = id == TruncatedEllipsoid::endocardium_id ? 0. : 1.;
+    const double a  = geometry.short_radius(t), c = geometry.long_radius(t);
+    const double g  = (x[0] * x[0] + x[1] * x[1]) / (a * a) +
+                     x[2] * x[2] / (c * c) - 1.;
+    const double gx = 2. * x[0] / (a * a), gy = 2. * x[1] / (a * a),
+                 gz = 2. * x[2] / (c * c);
+    return std::abs(g) / std::sqrt(gx * gx + gy * gy + gz * gz);
+  }
+
+  // Largest distance of the boundary vertices from their surfaces, per id.
+  std::map<types::boundary_id, double>
+  vertex_distances(const Triangulation<3> &tria)
+  {
+    std::map<types::boundary_id, double> distance;
+    for (const auto &face : tria.active_face_iterators())
+      if (face->at_boundary())
+        for (const unsigned int v : face->vertex_indices())
+          distance[face->boundary_id()] =
+            std::max(distance[face->boundary_id()],
+                     distance_from_surface(face->vertex(v), face->boundary_id()));
+    return distance;
+  }
+
+  // The same for the MappingQ(2) images of face quadrature points: how well
+  // the curved cells follow the surfaces.
+  std::map<types::boundary_id, double>
+  mapped_distances(const Triangulation<3> &tria, const Mapping<3> &mapping)
+  {
+    const FE_Q<3> fe(1);
+    FEFaceValues<3>                      fe_face_values(mapping,
+                                   fe,
+                                   QGauss<2>(3),
+                                   update_quadrature_points);
+    std::map<types::boundary_id, double> distance;
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary())
+          {
+            fe_face_values.reinit(cell, f);
+            const types::boundary_id id = cell->face(f)->boundary_id();
+            for (const Point<3> &x : fe_face_values.get_quadrature_points())
+              distance[id] = std::max(distance[id], distance_from_surface(x, id));
+          }
+    return distance;
+  }
+
+  struct VolumeAndQuality
+  {
+    double volume;
+    double min_jxw;
+    double min_jacobian_ratio; // min over cells of min det J / max det J
+  };
+
+  VolumeAndQuality
+  integrate(const Triangulation<3> &tria, const Mapping<3> &mapping)
+  {
+    const FE_Q<3> fe(1);
+    const QGauss<3>     quadrature(4);
+    FEValues<3>         fe_values(mapping, fe, quadrature, update_JxW_values);
+    VolumeAndQuality    result{0., 1e300, 1e300};
+    for (const auto &cell : tria.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        double min_det = 1e300, max_det = -1e300;
+        for (const unsigned int q : fe_values.quadrature_point_indices())
+          {
+            const double det = fe_values.JxW(q) / quadrature.weight(q);
+            result.volume += fe_values.JxW(q);
+            result.min_jxw = std::min(result.min_jxw, fe_values.JxW(q));
+            min_det        = std::min(min_det, det);
+            max_det        = std::max(max_det, det);
+          }
+        result.min_jacobian_ratio =
+          std::min(result.min_jacobian_ratio, min_det / max_det);
+      }
+    return result;
+  }
+
+  void
+  print_distances(const std::string                          &label,
+                  const std::map<types::boundary_id, double> &distance,
+                  const double                                tolerance)
+  {
+    for (const auto &[id, d] : distance)
+      deallog << label << " boundary id " << int(id) << " " << d
+              << ": max distance < " << tolerance << ": "
+              << (d < tolerance ? "yes" : "no") << std::endl;
+  }
+} // namespace
+
+int
+main()
+{
+  LogInitializer log(6);
+
+  deallog << "exact wall volume [mm^3]: " << geometry.wall_volume()
+          << std::endl;
+
+  // Sizes: 5 * 4^n_refinements * n_transmural cells.
+  for (const auto &[n_transmural, n_refinements] :
+       std::vector<std::pair<unsigned int, unsigned int>>{
+         {1, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}})
+    {
+      Triangulation<3> tria;
+      make_truncated_ellipsoid(tria, geometry, n_transmural, n_refinements);
+      std::map<types::boundary_id, unsigned int> n_faces;
+      for (const auto &face : tria.active_face_iterators())
+        if (face->at_boundary())
+          ++n_faces[face->boundary_id()];
+      deallog << "n_transmural " << n_transmural << " n_refinements "
+              << n_refinements << ": " << tria.n_active_cells() << " cells, "
+              << tria.n_vertices() << " vertices, boundary faces (base, endo, "
+              << "epi) " << n_faces[0] << " " << n_faces[1] << " "
+              << n_faces[2] << std::endl;
+    }
+
+  // Boundary vertices on the exact surfaces, before and after refinement.
+  {
+    Triangulation<3> tria;
+    make_truncated_ellipsoid(tria, geometry, 2, 2);
+    print_distances("generated", vertex_distances(tria), 1e-10);
+    tria.refine_global(1);
+    print_distances("refined once", vertex_distances(tria), 1e-10);
+    tria.refine_global(1);
+    print_distances("refined twice", vertex_distances(tria), 1e-10);
+  }
+
+  // Chart gradients against finite differences, along a mesh edge of each
+  // manifold.
+  {
+    Triangulation<3> tria;
+    make_truncated_ellipsoid(tria, geometry, 1, 1);
+    for (const types::manifold_id id :
+         {TruncatedEllipsoid::polar_manifold_id,
+          TruncatedEllipsoid::apex_manifold_id})
+      {
+        double max_error = 0;
+        for (const auto &cell : tria.active_cell_iterators())
+          if (cell->manifold_id() == id)
+            for (const unsigned int l : cell->line_indices())
+              {
+                const Manifold<3> &manifold = tria.get_manifold(id);
+                const Point<3>     x1 = cell->line(l)->vertex(0);
+                const Point<3>     x2 = cell->line(l)->vertex(1);
+                const Tensor<1, 3> tangent =
+                  manifold.get_tangent_vector(x1, x2);
+                const double   epsilon = 1e-6;
+                const Point<3> x_epsilon =
+                  manifold.get_intermediate_point(x1, x2, epsilon);
+                max_error = std::max(max_error,
+                                     ((x_epsilon - x1) / epsilon - tangent)
+                                         .norm() /
+                                       tangent.norm());
+              }
+        deallog << "manifold " << int(id)
+                << ": tangent vs finite difference, relative error < 1e-4: "
+                << (max_error < 1e-4 ? "yes" : "no") << std::endl;
+      }
+  }
+
+  // Wall volume, Jacobians and boundary fit under refinement.
+  {
+    Triangulation<3> tria;
+    make_truncated_ellipsoid(tria, geometry, 1, 1);
+    const MappingQ<3> mapping_q1(1), mapping_q2(2);
+    double            previous_error_q1 = 0, previous_error_q2 = 0,
+           previous_fit = 0;
+    for (unsigned int level = 0; level < 4; ++level)
+      {
+        if (level > 0)
+          tria.refine_global(1);
+        const VolumeAndQuality q1 = integrate(tria, mapping_q1);
+        const VolumeAndQuality q2 = integrate(tria, mapping_q2);
+        const double           error_q1 =
+          std::abs(q1.volume - geometry.wall_volume()) / geometry.wall_volume();
+        const double error_q2 =
+          std::abs(q2.volume - geometry.wall_volume()) / geometry.wall_volume();
+        double fit = 0;
+        for (const auto &[id, d] : mapped_distances(tria, mapping_q2))
+          fit = std::max(fit, d);
+
+        deallog << "refinement " << level << ": " << tria.n_active_cells()
+                << " cells" << std::endl;
+        deallog << "  MappingQ(2): volume " << q2.volume
+                << ", relative error " << error_q2;
+        if (level > 0)
+          deallog << ", order " << std::log2(previous_error_q2 / error_q2);
+        deallog << std::endl;
+        deallog << "  MappingQ(2): min JxW > 0: "
+                << (q2.min_jxw > 0 ? "yes" : "no")
+                << ", min det J / max det J in a cell "
+                << q2.min_jacobian_ratio << std::endl;
+        deallog << "  MappingQ(2): max distance of boundary quadrature "
+                << "points from their surface " << fit;
+        if (level > 0)
+          deallog << ", order " << std::log2(previous_fit / fit);
+        deallog << std::endl;
+        deallog << "  MappingQ(1): volume " << q1.volume
+                << ", relative error " << error_q1;
+        if (level > 0)
+          deallog << ", order " << std::log2(previous_error_q1 / error_q1);
+        deallog << std::endl;
+        previous_error_q1 = error_q1;
+        previous_error_q2 = error_q2;
+        previous_fit      = fit;
+      }
+  }
+}

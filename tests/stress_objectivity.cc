@@ -1,0 +1,133 @@
+// Quadrature-point kernels: objectivity of the stress, P(QF) = Q P(F) and
+// A(QF) = Q A(F) Q for a rotation Q; the AD stress and tangent against the
+// hand-coded neo-Hooke formulas; the tangent against central differences
+// of the stress.
+#include <deal.II/base/symmetric_tensor.h>
+
+#include <sarcomere/materials/stress_response.h>
+
+#include "tests.h"
+
+using namespace sarcomere;
+
+Tensor<2, 3>
+rotation(const double angle, Tensor<1, 3> axis)
+{
+  axis /= axis.norm();
+  Tensor<2, 3> K;
+  Tensor<2, 3> R = unit_symmetric_tensor<3>();
+  K[0][1] = -axis[2];
+  K[0][2] = axis[1];
+  K[1][0] = axis[2];
+  K[1][2] = -axis[0];
+  K[2][0] = -axis[1];
+  K[2][1] = axis[0];
+  R += std::sin(angle) * K + (1 - std::cos(angle)) * K * K;
+  return R;
+}
+
+MaterialParameters
+parameters(const PassiveLaw law, const Incompressibility incompressibility)
+{
+  MaterialParameters p;
+  p.law               = law;
+  p.incompressibility = incompressibility;
+  p.hand_coded_tangent = false;
+  p.shear_modulus     = 1.5;
+  p.lame_lambda       = 4;
+  p.bulk_modulus      = 30;
+  p.guccione_C        = 2;
+  p.guccione_bf       = 8;
+  p.guccione_bt       = 2;
+  p.guccione_bfs      = 4;
+  return p;
+}
+
+StressResponse
+response(const MaterialParameters &p, const Tensor<2, 3> &F, const Tensor<1, 3> &f)
+{
+  StressResponse r;
+  passive_response(p, F, 0.7, f, true, r);
+  // A strain-dependent active stress sigma = 0.9 + 0.3 e1D.
+  add_active_fibre_stress(F, f, 0.9 + 0.3 * fibre_strain(F, f), 0.3, true, r);
+  return r;
+}
+
+int
+main()
+{
+  LogInitializer log(2);
+  Tensor<2, 3> F;
+  F[0][0] = 1.1;
+  F[0][1] = 0.2;
+  F[0][2] = -0.05;
+  F[1][0] = 0.03;
+  F[1][1] = 0.9;
+  F[1][2] = 0.1;
+  F[2][0] = -0.1;
+  F[2][1] = 0.04;
+  F[2][2] = 1.05;
+  Tensor<1, 3> fibre({0.6, 0.8, 0.0});
+  const Tensor<2, 3> Q = rotation(0.7, Tensor<1, 3>({1., 2., 3.}));
+
+  const std::pair<std::string, MaterialParameters> laws[] = {
+    {"neo-Hooke", parameters(PassiveLaw::neo_hooke, Incompressibility::none)},
+    {"neo-Hooke + penalty", parameters(PassiveLaw::neo_hooke, Incompressibility::penalty)},
+    {"Guccione + penalty", parameters(PassiveLaw::guccione, Incompressibility::penalty)},
+    {"Guccione + pressure", parameters(PassiveLaw::guccione, Incompressibility::exact)}};
+  for (const auto &[name, p] : laws)
+    {
+      const StressResponse r  = response(p, F, fibre);
+      const StressResponse rq = response(p, Q * F, fibre);
+      // Objectivity: P(QF) = Q P(F), A(QF)_iJkL = Q_ia Q_kb A(F)_aJbL.
+      double stress_error = (rq.P - Q * r.P).norm() / r.P.norm();
+      double tangent_error = 0;
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int J = 0; J < 3; ++J)
+          for (unsigned int k = 0; k < 3; ++k)
+            for (unsigned int L = 0; L < 3; ++L)
+              {
+                double rotated = 0;
+                for (unsigned int a = 0; a < 3; ++a)
+                  for (unsigned int b = 0; b < 3; ++b)
+                    rotated += Q[i][a] * Q[k][b] * r.A[a][J][b][L];
+                tangent_error = std::max(tangent_error, std::abs(rq.A[i][J][k][L] - rotated));
+              }
+      // Tangent against central differences of P.
+      const double h        = 1e-6;
+      double       fd_error = 0;
+      for (unsigned int k = 0; k < 3; ++k)
+        for (unsigned int L = 0; L < 3; ++L)
+          {
+            Tensor<2, 3> Fp = F, Fm = F;
+            Fp[k][L] += h;
+            Fm[k][L] -= h;
+            const Tensor<2, 3> dP = (response(p, Fp, fibre).P - response(p, Fm, fibre).P) / (2 * h);
+            for (unsigned int i = 0; i < 3; ++i)
+              for (unsigned int J = 0; J < 3; ++J)
+                fd_error = std::max(fd_error, std::abs(dP[i][J] - r.A[i][J][k][L]));
+          }
+      fd_error /= r.A.norm();
+      deallog << name << ": objectivity of P " << stress_error << ", of A "
+              << tangent_error / r.A.norm() << "; A vs FD " << fd_error
+              << (std::max({stress_error, tangent_error, fd_error}) < 1e-6 ? "  (ok)" : "  (FAILED)")
+              << std::endl;
+    }
+
+  // AD against the hand-coded neo-Hooke stress and tangent.
+  MaterialParameters p = parameters(PassiveLaw::neo_hooke, Incompressibility::none);
+  StressResponse     ad, hand;
+  passive_response(p, F, 0, fibre, true, ad);
+  neo_hooke_response_hand_coded(p.shear_modulus, p.lame_lambda, F, true, hand);
+  const double dP = (ad.P - hand.P).norm() / hand.P.norm();
+  const double dA = (ad.A - hand.A).norm() / hand.A.norm();
+  deallog << "neo-Hooke AD vs hand-coded: P " << dP << ", A " << dA
+          << (std::max(dP, dA) < 1e-13 ? "  (agree to round-off)" : "  (DIFFER)") << std::endl;
+
+  // The fibre stress at F = I with an active tension T is T.
+  StressResponse rest;
+  passive_response(p, unit_symmetric_tensor<3>(), 0, fibre, false, rest);
+  add_active_fibre_stress(unit_symmetric_tensor<3>(), fibre, 2.5, 0, false, rest);
+  deallog << "fibre Cauchy stress at F = I with tension 2.5: "
+          << fibre_cauchy_stress(unit_symmetric_tensor<3>(), rest.P, fibre) << std::endl;
+}
