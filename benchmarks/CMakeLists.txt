@@ -5,3 +5,8 @@ target_include_directories(bcs_work_precision
 target_link_libraries(bcs_work_precision sarcomere_lib)
 target_compile_options(bcs_work_precision PRIVATE -Wall -Wextra)
 deal_ii_setup_target(bcs_work_precision)
+
+add_executable(assembly_ad_overhead assembly_ad_overhead.cc)
+target_link_libraries(assembly_ad_overhead sarcomere_lib)
+target_compile_options(assembly_ad_overhead PRIVATE -Wall -Wextra)
+deal_ii_setup_target(assembly_ad_overhead)

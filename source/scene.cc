@@ -17,6 +17,7 @@ namespace sarcomere
     MaterialParameters::declare_parameters(prm);
     FibreParameters::declare_parameters(prm);
     ActiveLawParameters::declare_parameters(prm);
+    ActivationParameters::declare_parameters(prm);
     BoundaryConditionParameters::declare_parameters(prm);
     TimeParameters::declare_parameters(prm);
     nonlinear_solver.declare_parameters(prm);
@@ -29,8 +30,9 @@ namespace sarcomere
     mesh.parse_parameters(prm, directory);
     finite_element.parse_parameters(prm);
     materials.parse_parameters(prm);
-    fibres.parse_parameters(prm);
+    fibres.parse_parameters(prm, directory);
     active_law.parse_parameters(prm);
+    activation.parse_parameters(prm, directory);
     boundary_conditions.parse_parameters(prm);
     time.parse_parameters(prm);
     nonlinear_solver.parse_parameters(prm);

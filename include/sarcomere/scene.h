@@ -6,6 +6,7 @@
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <sarcomere/activation/activation.h>
 #include <sarcomere/active_laws/active_law_parameters.h>
 #include <sarcomere/boundary_conditions/boundary_conditions.h>
 #include <sarcomere/fibres/fibres.h>
@@ -29,6 +30,7 @@ namespace sarcomere
     MaterialParameters          materials;
     FibreParameters             fibres;
     ActiveLawParameters         active_law;
+    ActivationParameters        activation;
     BoundaryConditionParameters boundary_conditions;
     TimeParameters              time;
     NonlinearSolverParameters   nonlinear_solver;

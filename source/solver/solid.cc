@@ -13,6 +13,7 @@
 #include <deal.II/numerics/vector_tools.h>
 #include <deal.II/sundials/kinsol.h>
 
+#include <sarcomere/activation/activation.h>
 #include <sarcomere/boundary_conditions/boundary_conditions.h>
 #include <sarcomere/materials/stress_response.h>
 #include <sarcomere/mesh/mesh.h>
@@ -22,15 +23,12 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 
 namespace sarcomere
 {
   namespace
   {
-    // Cell averages of quadrature-point fields written to the VTU files.
-    const std::vector<std::string> cell_field_names = {
-      "fibre", "fibre", "fibre", "J", "fibre_strain", "fibre_stress"};
-
     // The Dirichlet displacement as a function with the FE's components
     // (the pressure component, if any, is never constrained).
     class DirichletFunction : public Function<3>
@@ -99,7 +97,6 @@ namespace sarcomere
     , dof_handler(triangulation)
     , cell_data_dof_handler(triangulation)
     , mixed(scene.materials.incompressibility == Incompressibility::exact)
-    , fibres(scene.fibres)
     , timer(std::cout,
             scene.output.print_timing ? TimerOutput::summary :
                                         TimerOutput::never,
@@ -118,6 +115,14 @@ namespace sarcomere
                                              1,
                                              "x,y,z,t",
                                              "Active law/Tension");
+    if (scene.active_law.type == ActiveLawType::bcs)
+      bcs_law = std::make_unique<BCSLaw>(scene.active_law.bcs, scene.active_law.scheme);
+
+    // Cell averages of quadrature-point fields written to the VTU files.
+    cell_field_names = {"fibre", "fibre", "fibre", "J", "fibre_strain", "fibre_stress"};
+    if (bcs_law)
+      for (const char *name : {"active_stiffness", "active_tension", "contractile_strain", "active_stress"})
+        cell_field_names.emplace_back(name);
   }
 
   Solid::~Solid()
@@ -134,6 +139,7 @@ namespace sarcomere
     if (triangulation.all_reference_cells_are_simplex())
       {
         mapping = std::make_unique<MappingFE<3>>(FE_SimplexP<3>(1));
+        linear_fe = std::make_unique<FE_SimplexP<3>>(1);
         fe      = mixed ? std::make_unique<FESystem<3>>(FE_SimplexP<3>(k),
                                                    3,
                                                    FE_SimplexP<3>(k - 1),
@@ -150,6 +156,7 @@ namespace sarcomere
     else
       {
         mapping = std::make_unique<MappingQ<3>>(k);
+        linear_fe = std::make_unique<FE_Q<3>>(1);
         fe = mixed ? std::make_unique<FESystem<3>>(FE_Q<3>(k), 3, FE_Q<3>(k - 1), 1) :
                      std::make_unique<FESystem<3>>(FE_Q<3>(k), 3);
         cell_data_fe    = std::make_unique<FESystem<3>>(FE_DGQ<3>(0),
@@ -204,6 +211,9 @@ namespace sarcomere
                                         "newton_iterations",
                                         "initial_residual",
                                         "final_residual"};
+    if (scene.active_law.type != ActiveLawType::none)
+      for (const char *c : {"mean_active_stress", "max_active_stress"})
+        columns.push_back(c);
     for (const auto &[label, x] : scene.output.points)
       for (const char *c : {":x", ":y", ":z"})
         columns.push_back(label + c);
@@ -213,17 +223,152 @@ namespace sarcomere
   void
   Solid::setup_quadrature_point_data()
   {
-    FEValues<3> fe_values(*mapping, *fe, quadrature, update_quadrature_points);
+    fibres = std::make_unique<FibreField>(scene.fibres, triangulation);
+    FEValues<3> linear_values(*mapping, *linear_fe, quadrature,
+                              update_values | update_quadrature_points);
     quadrature_point_data.initialize(triangulation.begin_active(),
                                      triangulation.end(),
                                      quadrature.size());
-    for (const auto &cell : dof_handler.active_cell_iterators())
+    std::vector<Tensor<1, 3>> cell_fibres;
+    for (const auto &cell : triangulation.active_cell_iterators())
       {
-        fe_values.reinit(cell);
+        linear_values.reinit(cell);
+        fibres->at_quadrature_points(cell, linear_values, cell_fibres);
         const auto data = quadrature_point_data.get_data(cell);
         for (unsigned int q = 0; q < quadrature.size(); ++q)
-          data[q]->fibre = fibres.direction(fe_values.quadrature_point(q));
+          data[q]->fibre = cell_fibres[q];
       }
+    if (!bcs_law)
+      return;
+
+    // Nodal Td, APD and initial (kc, tau_c), interpolated with the linear
+    // element to the quadrature points, or averaged over the cell's vertices.
+    const auto &a = scene.activation;
+    const std::vector<double> Td = vertex_field(triangulation, a.depolarization_time,
+      a.depolarization_time_file, 1, "Activation/Depolarization time");
+    const std::vector<double> APD = vertex_field(triangulation, a.action_potential_duration,
+      a.action_potential_duration_file, 1, "Activation/Action potential duration");
+    const std::vector<double> initial = vertex_field(triangulation,
+      scene.active_law.initial_condition, "", 2, "Active law/BCS/Initial condition");
+    sarcomere_data.initialize(triangulation.begin_active(), triangulation.end(), quadrature.size());
+    for (const auto &cell : triangulation.active_cell_iterators())
+      {
+        linear_values.reinit(cell);
+        const auto data = sarcomere_data.get_data(cell);
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            std::array<double, 4> value = {{0, 0, 0, 0}}; // Td, APD, kc, tau_c
+            for (const unsigned int v : cell->vertex_indices())
+              {
+                const double w = a.cell_centre ? 1.0 / cell->n_vertices() :
+                                                 linear_values.shape_value(v, q);
+                const unsigned int i = cell->vertex_index(v);
+                value[0] += w * Td[i];
+                value[1] += w * APD[i];
+                value[2] += w * initial[2 * i];
+                value[3] += w * initial[2 * i + 1];
+              }
+            try
+              {
+                check_activation(value[0], value[1], a.heart_period);
+              }
+            catch (const std::exception &exc)
+              {
+                AssertThrow(false, ExcMessage("Activation: " + error_message(exc)));
+              }
+            AssertThrow(value[2] >= 0,
+                        ExcMessage("Active law/BCS/Initial condition: the active "
+                                   "stiffness kc must be >= 0."));
+            data[q]->depolarization_time       = value[0];
+            data[q]->action_potential_duration = value[1];
+            data[q]->state.stiffness           = value[2];
+            data[q]->state.tension             = value[3];
+            // At rest in the reference configuration e1D = ec = 0, so the
+            // series element carries no stress: sigma1D = 0.
+          }
+      }
+  }
+
+  std::pair<double, double>
+  Solid::active_fibre_stress(const SarcomerePoint *point,
+                             const Point<3>       &x,
+                             const double          e1D,
+                             const double          t,
+                             BCSState             *trial) const
+  {
+    if (!bcs_law)
+      return {active_tension->value(x), 0.};
+
+    const BCSState &old = point->state;
+    // Before its first depolarisation a point with kc = tau_c = 0 carries no
+    // active stress, and its Maxwell branch (relaxation time mu/Es) is taken
+    // as relaxed, ec = e1D: such cells cost nothing beyond the passive law.
+    if (t <= point->depolarization_time && old.stiffness == 0 && old.tension == 0)
+      {
+        if (trial)
+          *trial = BCSState{0., 0., e1D, e1D};
+        return {0., 0.};
+      }
+    const BCSParameters    &p       = scene.active_law.bcs;
+    const ElectricalCommand command = electrical_command(time, t, point->depolarization_time,
+                                                         point->action_potential_duration,
+                                                         scene.activation.heart_period, p.katp, p.krs);
+    const BCSResponse response = bcs_law->update(old, e1D, command, t - time);
+    if (trial)
+      *trial = response.state;
+    return {response.stress, response.dstress_dstrain};
+  }
+
+  void
+  Solid::commit_quadrature_point_state(const double t)
+  {
+    if (bcs_law)
+      {
+        FEValues<3> fe_values(*mapping, *fe, quadrature, update_gradients | update_quadrature_points);
+        std::vector<Tensor<2, 3>> grad_u(quadrature.size());
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          {
+            fe_values.reinit(cell);
+            fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(solution, grad_u);
+            const auto geometry = quadrature_point_data.get_data(cell);
+            const auto points   = sarcomere_data.get_data(cell);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                const Tensor<2, 3> F = unit_symmetric_tensor<3>() + grad_u[q];
+                BCSState           trial;
+                points[q]->stress = active_fibre_stress(points[q].get(),
+                                                        fe_values.quadrature_point(q),
+                                                        fibre_strain(F, geometry[q]->fibre),
+                                                        t,
+                                                        &trial)
+                                      .first;
+                points[q]->state = trial;
+              }
+          }
+      }
+    time = t;
+  }
+
+  std::vector<double>
+  Solid::active_stresses() const
+  {
+    std::vector<double> stresses;
+    if (bcs_law)
+      for (const auto &cell : triangulation.active_cell_iterators())
+        for (const auto &point : sarcomere_data.get_data(cell))
+          stresses.push_back(point->stress);
+    else if (scene.active_law.type == ActiveLawType::prescribed_tension)
+      {
+        active_tension->set_time(time);
+        FEValues<3> fe_values(*mapping, *fe, quadrature, update_quadrature_points);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          {
+            fe_values.reinit(cell);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              stresses.push_back(active_tension->value(fe_values.quadrature_point(q)));
+          }
+      }
+    return stresses;
   }
 
   void
@@ -323,7 +468,10 @@ namespace sarcomere
 
     const auto qp_data = quadrature_point_data.get_data(cell);
     const bool active  = scene.active_law.type != ActiveLawType::none;
-    if (active)
+    std::vector<std::shared_ptr<const SarcomerePoint>> sarcomeres;
+    if (bcs_law)
+      sarcomeres = sarcomere_data.get_data(cell);
+    else if (active)
       active_tension->set_time(t);
 
     StressResponse               response;
@@ -340,8 +488,15 @@ namespace sarcomere
                          tangent,
                          response);
         if (active)
-          add_active_fibre_stress(
-            F, fibre, active_tension->value(fe_values.quadrature_point(q)), 0., tangent, response);
+          {
+            const auto [stress, dstress_dstrain] =
+              active_fibre_stress(bcs_law ? sarcomeres[q].get() : nullptr,
+                                  fe_values.quadrature_point(q),
+                                  fibre_strain(F, fibre),
+                                  t,
+                                  nullptr);
+            add_active_fibre_stress(F, fibre, stress, dstress_dstrain, tangent, response);
+          }
 
         const double JxW = fe_values.JxW(q);
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
@@ -458,6 +613,7 @@ namespace sarcomere
     rhs.reinit(dof_handler.n_dofs());
     if (matrix)
       *matrix = 0;
+    force_scale = 0;
 
     const bool tangent = matrix != nullptr;
     WorkStream::run(
@@ -469,6 +625,8 @@ namespace sarcomere
         local_assemble(cell, scratch, copy, u, t, tangent);
       },
       [&](const CopyData &copy) {
+        for (const double r : copy.cell_residual)
+          force_scale = std::max(force_scale, std::abs(r));
         if (tangent)
           constraints.distribute_local_to_global(
             copy.cell_matrix, copy.cell_residual, copy.dof_indices, *matrix, rhs);
@@ -513,15 +671,28 @@ namespace sarcomere
         }
     }
 
-    assemble(solution, t, &residual, nullptr);
+    try
+      {
+        assemble(solution, t, &residual, nullptr);
+      }
+    catch (const std::exception &)
+      {
+        solution = start;
+        report.residuals.push_back(std::numeric_limits<double>::quiet_NaN());
+        return report;
+      }
     const double initial_residual = residual.linfty_norm();
+    // Below 1e3 machine epsilons of the largest cell contribution (the force
+    // scale of the problem) a residual is round-off.
     const double tolerance =
-      std::max(scene.nonlinear_solver.kinsol.function_tolerance,
-               scene.nonlinear_solver.relative_tolerance * initial_residual);
+      std::max({scene.nonlinear_solver.kinsol.function_tolerance,
+                scene.nonlinear_solver.relative_tolerance * initial_residual,
+                1e3 * std::numeric_limits<double>::epsilon() * force_scale});
     report.residuals.push_back(initial_residual);
     if (initial_residual <= tolerance)
       {
         report.converged = true;
+        commit_quadrature_point_state(t);
         return report;
       }
     if (!std::isfinite(initial_residual))
@@ -546,15 +717,31 @@ namespace sarcomere
         }
       return 0;
     };
+    // The 9.4 wrapper ignores the return value of setup_jacobian: a failed
+    // set-up is remembered and reported by the linear solve instead.
+    bool jacobian_failed = false;
     kinsol.setup_jacobian = [&](const Vector<double> &u, const Vector<double> &F) {
       report.residuals.push_back(F.linfty_norm());
-      assemble(u, t, nullptr, &system_matrix);
-      TimerOutput::Scope timer_section(timer, "Factorise (UMFPACK)");
-      jacobian_factorization.factorize(system_matrix);
+      try
+        {
+          assemble(u, t, nullptr, &system_matrix);
+          TimerOutput::Scope timer_section(timer, "Factorise (UMFPACK)");
+          jacobian_factorization.factorize(system_matrix);
+          jacobian_failed = false;
+        }
+      catch (const std::exception &)
+        {
+          jacobian_failed = true;
+        }
       return 0;
     };
     kinsol.solve_with_jacobian =
       [&](const Vector<double> &rhs, Vector<double> &dst, const double) {
+        if (jacobian_failed)
+          {
+            dst = 0;
+            return 1;
+          }
         TimerOutput::Scope timer_section(timer, "Solve (UMFPACK)");
         jacobian_factorization.vmult(dst, rhs);
         return 0;
@@ -573,7 +760,9 @@ namespace sarcomere
       {
         report.converged = false;
       }
-    if (!report.converged)
+    if (report.converged)
+      commit_quadrature_point_state(t);
+    else
       solution = start;
     return report;
   }
@@ -586,6 +775,18 @@ namespace sarcomere
                                   double(report.iterations),
                                   report.residuals.front(),
                                   report.residuals.back()};
+    if (scene.active_law.type != ActiveLawType::none)
+      {
+        const std::vector<double> stresses = active_stresses();
+        double                    sum = 0, max = -std::numeric_limits<double>::max();
+        for (const double s : stresses)
+          {
+            sum += s;
+            max = std::max(max, s);
+          }
+        values.push_back(sum / stresses.size());
+        values.push_back(max);
+      }
     for (const Point<3> &x : point_positions())
       for (unsigned int d = 0; d < 3; ++d)
         values.push_back(x[d]);
@@ -623,7 +824,16 @@ namespace sarcomere
             const Tensor<1, 3> &fibre = qp_data[q]->fibre;
             StressResponse      response;
             passive_response(scene.materials, F, p[q], fibre, false, response);
-            if (scene.active_law.type != ActiveLawType::none)
+            if (bcs_law)
+              {
+                const SarcomerePoint &point = *sarcomere_data.get_data(cell)[q];
+                add_active_fibre_stress(F, fibre, point.stress, 0., false, response);
+                average[6] += point.state.stiffness * fe_values.JxW(q);
+                average[7] += point.state.tension * fe_values.JxW(q);
+                average[8] += point.state.contractile_strain * fe_values.JxW(q);
+                average[9] += point.stress * fe_values.JxW(q);
+              }
+            else if (scene.active_law.type != ActiveLawType::none)
               add_active_fibre_stress(
                 F, fibre, active_tension->value(fe_values.quadrature_point(q)), 0., false, response);
             const double JxW = fe_values.JxW(q);
@@ -692,7 +902,14 @@ namespace sarcomere
       output_results(0, 0.);
     while (t < end_time * (1 - 1e-12))
       {
-        const double t_new = std::min(t + dt, end_time);
+        // Steps never cross a point of the nominal grid k * Time/Time step,
+        // and times on it are exact multiples (no accumulated round-off):
+        // activation switches at grid times then fall on step boundaries.
+        const double nominal  = scene.time.time_step;
+        const double next_k   = std::floor(t / nominal + 1e-9) + 1;
+        double       t_new    = std::min({t + dt, next_k * nominal, end_time});
+        if (std::abs(t_new - next_k * nominal) < 1e-9 * nominal)
+          t_new = next_k * nominal;
         const NewtonReport report = solve_time_step(t_new);
         if (!report.converged)
           {
@@ -705,7 +922,7 @@ namespace sarcomere
                                    std::to_string(report.residuals.back()) + "."));
             ++cuts;
             dt *= 0.5;
-            std::cout << "  step at t = " << t_new
+            std::cout << "  step to t = " << std::setprecision(8) << t_new
                       << " did not converge: halving the step to " << dt
                       << std::endl;
             continue;
@@ -721,7 +938,7 @@ namespace sarcomere
                   << report.iterations << "  |R|:";
         for (const double r : report.residuals)
           std::cout << ' ' << std::scientific << std::setprecision(1) << r;
-        std::cout << std::defaultfloat << std::endl;
+        std::cout << std::defaultfloat << std::setprecision(6) << std::endl;
 
         std::vector<double> values = statistics_values(t, report);
         values[0] = step;

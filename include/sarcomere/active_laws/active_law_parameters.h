@@ -4,6 +4,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <sarcomere/active_laws/bcs_law.h>
+
 #include <string>
 
 namespace sarcomere
@@ -13,13 +15,18 @@ namespace sarcomere
   enum class ActiveLawType
   {
     none,
-    prescribed_tension // S_a = Ta(x, t) f0 (x) f0
+    prescribed_tension, // sigma1D = Ta(x, t)
+    bcs                 // Bestel-Clement-Sorine sarcomere law
   };
 
   struct ActiveLawParameters
   {
     ActiveLawType type;
     std::string   tension; // Ta(x, y, z, t)
+
+    BCSParameters bcs;
+    BCSTimeScheme scheme;
+    std::string   initial_condition; // the seed's ini_cond_v: "kc; tau_c"
 
     static void
     declare_parameters(ParameterHandler &prm);

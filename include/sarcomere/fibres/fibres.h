@@ -1,4 +1,5 @@
-// Fibre direction f0 in the reference configuration.
+// Fibre direction f0 in the reference configuration: an expression of x, or
+// per-vertex or per-cell vectors from a file; normalised on input.
 #ifndef sarcomere_fibres_fibres_h
 #define sarcomere_fibres_fibres_h
 
@@ -6,9 +7,12 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/tria.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sarcomere
 {
@@ -17,25 +21,33 @@ namespace sarcomere
   struct FibreParameters
   {
     std::string direction; // three expressions of x, y, z separated by ';'
+    std::string file;      // if not empty: vectors from this file, absolute
+    bool        per_cell;  // the file holds one vector per cell, else per vertex
 
     static void
     declare_parameters(ParameterHandler &prm);
     void
-    parse_parameters(ParameterHandler &prm);
+    parse_parameters(ParameterHandler &prm, const std::string &scene_directory);
   };
 
-  // The fibre field: evaluates the expression and normalises it; a
-  // zero-length fibre is an error naming the point.
   class FibreField
   {
   public:
-    explicit FibreField(const FibreParameters &parameters);
+    FibreField(const FibreParameters &parameters, const Triangulation<3> &triangulation);
 
-    Tensor<1, 3>
-    direction(const Point<3> &x) const;
+    // Unit fibres at the quadrature points of `cell`. `linear_values` holds
+    // the values of the linear Lagrange element (Q1 or P1) on this cell at
+    // these points; it interpolates per-vertex data. A zero-length fibre is
+    // an error naming the point and the entry or file.
+    void
+    at_quadrature_points(const typename Triangulation<3>::active_cell_iterator &cell,
+                         const FEValues<3>         &linear_values,
+                         std::vector<Tensor<1, 3>> &fibres) const;
 
   private:
+    const FibreParameters              parameters;
     std::unique_ptr<FunctionParser<3>> expression;
+    std::vector<Tensor<1, 3>>          data; // per vertex or per cell
   };
 } // namespace sarcomere
 

@@ -18,6 +18,7 @@
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
+#include <sarcomere/active_laws/bcs_law.h>
 #include <sarcomere/fibres/fibres.h>
 #include <sarcomere/postprocessing/statistics.h>
 #include <sarcomere/scene.h>
@@ -30,10 +31,21 @@ namespace sarcomere
 {
   using namespace dealii;
 
-  // Data kept at every quadrature point (CellDataStorage).
+  // Geometric data at every quadrature point (CellDataStorage).
   struct QuadraturePointData
   {
     Tensor<1, 3> fibre; // f0, unit length
+  };
+
+  // State of the sarcomere law at a quadrature point: kept only in scenes
+  // with Active law/Type = BCS. `state` is the committed state at the last
+  // accepted time; it changes only when a step is accepted.
+  struct SarcomerePoint
+  {
+    double   depolarization_time;       // Td
+    double   action_potential_duration; // APD
+    BCSState state;
+    double   stress = 0; // sigma1D of the committed state
   };
 
   // What one Newton solve did.
@@ -60,10 +72,22 @@ namespace sarcomere
     run();
 
     // Solves for time t starting from the current solution (the accepted
-    // state at the previous time): the step is accepted only if it
-    // converged.
+    // state at the previous time). If Newton converged, the step is
+    // accepted: the quadrature-point state is committed and the time
+    // advances; otherwise solution and state stay as they were.
     NewtonReport
     solve_time_step(const double t);
+
+    // The last accepted time.
+    double
+    get_time() const
+    {
+      return time;
+    }
+
+    // sigma1D at every quadrature point of the last accepted state.
+    std::vector<double>
+    active_stresses() const;
 
     // Residual R(u; t) and, if `matrix` is given, its Jacobian dR/du, with
     // the constraints (by default the homogeneous Dirichlet ones) applied
@@ -125,6 +149,16 @@ namespace sarcomere
                    const Vector<double>                                &u,
                    const double                                         t,
                    const bool tangent) const;
+    // sigma1D and dsigma1D/de1D at a quadrature point for the step from
+    // the accepted time to t; `trial` receives the BCS trial state.
+    std::pair<double, double>
+    active_fibre_stress(const SarcomerePoint *point,
+                        const Point<3>       &x,
+                        const double          e1D,
+                        const double          t,
+                        BCSState             *trial) const;
+    void
+    commit_quadrature_point_state(const double t);
     void
     output_results(const unsigned int step, const double t);
     std::vector<double>
@@ -149,7 +183,12 @@ namespace sarcomere
     SparseDirectUMFPACK       jacobian_factorization;
     Vector<double>            solution;
 
-    FibreField                          fibres;
+    std::unique_ptr<FiniteElement<3>>   linear_fe; // Q1 or P1: vertex fields
+    std::unique_ptr<FibreField>         fibres;
+    std::unique_ptr<BCSLaw>             bcs_law;
+    double                              time = 0;
+    double force_scale = 0; // largest cell residual entry of the last assembly
+    std::vector<std::string>            cell_field_names;
     std::unique_ptr<FunctionParser<3>>  dirichlet_displacement;
     std::unique_ptr<FunctionParser<3>>  pressure;
     std::unique_ptr<FunctionParser<3>>  active_tension;
@@ -157,6 +196,8 @@ namespace sarcomere
     CellDataStorage<typename Triangulation<3>::cell_iterator,
                     QuadraturePointData>
       quadrature_point_data;
+    CellDataStorage<typename Triangulation<3>::cell_iterator, SarcomerePoint>
+      sarcomere_data;
 
     struct LocatedPoint
     {

@@ -1,0 +1,50 @@
+// Electrical activation: nodal depolarisation times Td and action-potential
+// durations APD, from an expression of x or from a file with one value per
+// mesh vertex, and the heart period (doc/equations.md, section 6).
+#ifndef sarcomere_activation_activation_h
+#define sarcomere_activation_activation_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/grid/tria.h>
+
+#include <string>
+#include <vector>
+
+namespace sarcomere
+{
+  using namespace dealii;
+
+  struct ActivationParameters
+  {
+    std::string depolarization_time;            // Td(x, y, z) expression
+    std::string depolarization_time_file;       // or a file, absolute
+    std::string action_potential_duration;      // APD(x, y, z) expression
+    std::string action_potential_duration_file; // or a file, absolute
+    double      heart_period;
+    bool        cell_centre; // SOFA's tetrahedron-centre average
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm, const std::string &scene_directory);
+  };
+
+  // Values at the vertices of `triangulation`: the expression evaluated at
+  // each vertex, or, if `file` is not empty, the numbers of that text file
+  // (whitespace separated, '#' starts a comment) in vertex order. A file
+  // whose length differs from the number of vertices is an error naming
+  // `entry` and the file.
+  std::vector<double>
+  vertex_field(const Triangulation<3> &triangulation,
+               const std::string      &expression,
+               const std::string      &file,
+               const unsigned int      values_per_vertex,
+               const std::string      &entry);
+
+  // The numbers of a text file ('#' starts a comment); an unreadable file or
+  // a token that is not a number is an error naming `entry`.
+  std::vector<double>
+  read_numbers(const std::string &file, const std::string &entry);
+} // namespace sarcomere
+
+#endif

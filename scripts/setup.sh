@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs what is missing (Debian 12 packages), builds sarcomere in build/
+# (Release), then runs the default scene or the whole test suite.
+#   scripts/setup.sh run    build and run the default scene
+#   scripts/setup.sh test   build and run every test (ctest)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+action=${1:-run}
+
+packages=(cmake make g++ perl ccache numdiff libdeal.ii-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "Installing: ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$jobs"
+
+case $action in
+  run)
+    build/sarcomere prm/default.prm
+    ;;
+  test)
+    cd build
+    ctest -j"$jobs" --output-on-failure
+    ;;
+  *)
+    echo "usage: scripts/setup.sh run|test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,139 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/function_parser.h>
+
+#include <sarcomere/activation/activation.h>
+#include <sarcomere/scene.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace sarcomere
+{
+  void
+  ActivationParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Activation");
+    {
+      prm.declare_entry("Depolarization time",
+                        "0",
+                        Patterns::Anything(),
+                        "Td(x, y, z), the seed's 'depol', e.g. 'x / 0.5' for a "
+                        "wave at 0.5 m/s; evaluated at the mesh vertices and "
+                        "interpolated [s].");
+      prm.declare_entry("Depolarization time file",
+                        "",
+                        Patterns::Anything(),
+                        "If not empty, Td per mesh vertex from this text file "
+                        "(one number per vertex in vertex order, relative to "
+                        "the scene's folder), instead of the expression.");
+      prm.declare_entry("Action potential duration",
+                        "0.3",
+                        Patterns::Anything(),
+                        "APD(x, y, z), the seed's 'apd' [s].");
+      prm.declare_entry("Action potential duration file",
+                        "",
+                        Patterns::Anything(),
+                        "If not empty, APD per mesh vertex from this text "
+                        "file, as for the depolarization time.");
+      prm.declare_entry("Heart period",
+                        "0.85",
+                        Patterns::Double(0, Patterns::Double::max_double_value),
+                        "The seed's 'heart_period' hp: activation repeats "
+                        "every hp [s].");
+      prm.declare_entry("Interpolation",
+                        "quadrature points",
+                        Patterns::Selection("quadrature points|cell centre"),
+                        "Td and APD at each quadrature point from the linear "
+                        "interpolation of the vertex values, or the average "
+                        "of the cell's vertex values (the seed's choice).");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  ActivationParameters::parse_parameters(ParameterHandler  &prm,
+                                         const std::string &scene_directory)
+  {
+    prm.enter_subsection("Activation");
+    depolarization_time       = prm.get("Depolarization time");
+    action_potential_duration = prm.get("Action potential duration");
+    const auto file           = [&](const std::string &entry) {
+      const std::string name = prm.get(entry);
+      return name.empty() ? name : resolve_path(scene_directory, name);
+    };
+    depolarization_time_file       = file("Depolarization time file");
+    action_potential_duration_file = file("Action potential duration file");
+    heart_period                   = prm.get_double("Heart period");
+    cell_centre                    = prm.get("Interpolation") == "cell centre";
+    prm.leave_subsection();
+    AssertThrow(heart_period > 0,
+                ExcMessage("Activation/Heart period must be > 0."));
+  }
+
+  std::vector<double>
+  read_numbers(const std::string &file, const std::string &entry)
+  {
+    std::ifstream in(file);
+    AssertThrow(in.good(),
+                ExcMessage("Cannot open " + file + " (" + entry + ")."));
+    std::vector<double> values;
+    std::string         line;
+    unsigned int        line_number = 0;
+    while (std::getline(in, line))
+      {
+        ++line_number;
+        line = line.substr(0, line.find('#'));
+        std::istringstream words(line);
+        std::string        word;
+        while (words >> word)
+          {
+            std::size_t used  = 0;
+            double      value = 0;
+            try
+              {
+                value = std::stod(word, &used);
+              }
+            catch (...)
+              {}
+            AssertThrow(used == word.size() && std::isfinite(value),
+                        ExcMessage("Line " + std::to_string(line_number) +
+                                   " of " + file + " (" + entry + "): '" +
+                                   word + "' is not a number."));
+            values.push_back(value);
+          }
+      }
+    return values;
+  }
+
+  std::vector<double>
+  vertex_field(const Triangulation<3> &triangulation,
+               const std::string      &expression,
+               const std::string      &file,
+               const unsigned int      values_per_vertex,
+               const std::string      &entry)
+  {
+    const unsigned int n_vertices = triangulation.n_vertices();
+    if (!file.empty())
+      {
+        std::vector<double> values = read_numbers(file, entry + " file");
+        AssertThrow(values.size() == values_per_vertex * n_vertices,
+                    ExcMessage(entry + " file " + file + " holds " +
+                               std::to_string(values.size()) +
+                               " numbers, but the mesh has " +
+                               std::to_string(n_vertices) + " vertices (" +
+                               std::to_string(values_per_vertex) +
+                               " numbers per vertex expected). Vertex files "
+                               "refer to the mesh before Mesh/Global "
+                               "refinements, which must then be 0."));
+        return values;
+      }
+    const auto function =
+      make_function_parser<3>(expression, values_per_vertex, "x,y,z", entry);
+    std::vector<double> values(values_per_vertex * n_vertices);
+    const auto         &vertices = triangulation.get_vertices();
+    for (unsigned int v = 0; v < n_vertices; ++v)
+      for (unsigned int c = 0; c < values_per_vertex; ++c)
+        values[values_per_vertex * v + c] = function->value(vertices[v], c);
+    return values;
+  }
+} // namespace sarcomere
