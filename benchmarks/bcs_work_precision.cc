@@ -3,7 +3,10 @@
 // IDAS reference of tests/bcs_reference.h (isometric twitch, and oscillating
 // fibre strain e1D = 0.05 sin(2 pi t / 0.2 s)), over t in [0, 0.8] s, the
 // wall time of the whole 0D run, the cost of one BCSLaw::update() call and
-// the mean number of local Newton iterations. Prints a Markdown table.
+// the mean number of local Newton iterations. Prints a Markdown table, and a
+// second one for the plain Crank-Nicolson (trapezoidal) discretisation of
+// all three equations, which BCSLaw does not offer (see
+// doc/bcs_time_discretisation.md): its errors and its min kc.
 //
 // Run: ./bcs_work_precision   (from the build directory)
 #include <sarcomere/active_laws/bcs_law.h>
@@ -87,6 +90,84 @@ namespace
       ns,
       double(run.n_iterations) / run.n_updates};
   }
+  // Plain Crank-Nicolson of (B1)-(B3) (all right-hand sides averaged between
+  // t_n and t_{n+1}, rates at the mid-point), for comparison only. The scalar
+  // equation in ec is solved by bisection to round-off.
+  struct PlainState
+  {
+    double kc = 0, tau = 0, ec = 0, e = 0;
+  };
+
+  PlainState
+  crank_nicolson(const BCSParameters     &p,
+                 const PlainState        &old,
+                 const double             e,
+                 const ElectricalCommand &c,
+                 const double             dt)
+  {
+    const auto kinetics = [&](const double v, double &kc, double &tau) {
+      const double h = 0.5 * dt * (c.abs_u + p.alpha * std::abs(v));
+      kc  = (old.kc * (1. - h) + dt * p.n0 * p.k0 * c.pos_u) / (1. + h);
+      tau = (old.tau * (1. - h) + 0.5 * dt * v * (kc + old.kc) +
+             dt * p.n0 * p.sigma0 * c.pos_u) /
+            (1. + h);
+    };
+    const auto residual = [&](const double delta) {
+      double kc, tau;
+      kinetics(delta / dt, kc, tau);
+      return p.Es * (0.5 * (e + old.e) - old.ec - 0.5 * delta) -
+             0.5 * (tau + old.tau) - p.mu * delta / dt;
+    };
+    // Bracket the root, then bisect.
+    double lo = -1e-3, hi = 1e-3;
+    while (residual(lo) < 0)
+      lo *= 2;
+    while (residual(hi) > 0)
+      hi *= 2;
+    for (unsigned int i = 0; i < 200 && hi - lo > 1e-17; ++i)
+      (residual(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+    PlainState   next;
+    const double delta = 0.5 * (lo + hi);
+    kinetics(delta / dt, next.kc, next.tau);
+    next.ec = old.ec + delta;
+    next.e  = e;
+    return next;
+  }
+
+  // Max sigma_1D error / sigma0 of plain Crank-Nicolson and its min kc / k0.
+  std::pair<double, double>
+  measure_crank_nicolson(const Problem  &problem,
+                         const Solution &reference,
+                         const double    dt)
+  {
+    const auto  &p       = problem.parameters;
+    const double step    = reference.time[1] - reference.time[0];
+    const auto   n_steps = std::lround(reference.time.back() / dt);
+    const auto   stride  = std::lround(dt / step);
+    PlainState   state;
+    double       error = 0, min_kc = 0;
+    for (long n = 0; n < n_steps; ++n)
+      {
+        const double t0 = n * dt, t1 = (n + 1) * dt;
+        state =
+          crank_nicolson(p,
+                         state,
+                         problem.fibre_strain(t1),
+                         electrical_command(t0,
+                                            t1,
+                                            problem.depolarization_time,
+                                            problem.action_potential_duration,
+                                            problem.heart_period,
+                                            p.katp,
+                                            p.krs),
+                         dt);
+        error  = std::max(error,
+                         std::abs(p.Es * (state.e - state.ec) -
+                                  reference.stress[(n + 1) * stride]));
+        min_kc = std::min(min_kc, state.kc);
+      }
+    return {error / p.sigma0, min_kc / p.k0};
+  }
 } // namespace
 
 int
@@ -136,6 +217,35 @@ main()
                     << " |\n";
         }
     }
+  std::cout << "\nPlain Crank-Nicolson (not offered by BCSLaw):\n\n"
+            << "| dt [ms] | twitch: sigma_1D error | oscillating: sigma_1D "
+            << "error | twitch: min kc / k0 |\n|---|---|---|---|\n";
+  for (const double dt : time_steps)
+    {
+      const auto a = measure_crank_nicolson(twitch, twitch_reference, dt);
+      const auto b =
+        measure_crank_nicolson(oscillating, oscillating_reference, dt);
+      std::cout << "| " << fixed(dt * 1e3, 2) << " | " << scientific(a.first)
+                << " | " << scientific(b.first) << " | " << scientific(a.second)
+                << " |\n";
+    }
+  {
+    // Steps longer than 2 / krs: the trapezoidal factor (1 - krs dt/2) /
+    // (1 + krs dt/2) is negative in relaxation.
+    const double   dt = 0.16;
+    const Solution coarse =
+      solve(twitch, dt, 10, Integrator::ida_bdf, 1e-11); // t in [0, 1.6] s
+    const auto cn = measure_crank_nicolson(twitch, coarse, dt);
+    const auto be = measure(BCSLaw(twitch.parameters, BCSTimeScheme::midpoint),
+                            twitch,
+                            coarse,
+                            dt);
+    std::cout << "\ndt = 160 ms (krs dt = 3.2), twitch over 1.6 s: plain "
+                 "Crank-Nicolson min kc / k0 = "
+              << scientific(cn.second) << ", sigma_1D error "
+              << scientific(cn.first) << "; midpoint (BCSLaw) sigma_1D error "
+              << scientific(be.error) << ".\n";
+  }
   std::cout << "\nErrors: max over the steps t_n in [0, 0.8] s of |x_n - "
                "x_ref(t_n)| / sigma0. update(): mean over the states of both "
                "runs; 0D run: twitch, best of 5.\n";

@@ -54,6 +54,24 @@ main()
   run_case("zero fibre", good_scene + "subsection Fibres\n  set Direction = 0; 0; 0\nend\n");
   run_case("point outside the mesh", good_scene + "subsection Postprocessing\n  set Points = far: 5, 5, 5\nend\n");
   run_case("Guccione without volumetric term", good_scene + "subsection Materials\n  set Passive law = Guccione\nend\n");
+  const std::string bcs = good_scene + "subsection Active law\n  set Type = BCS\nend\n";
+  run_case("negative mu", bcs, "--set \"Active law/BCS/mu=-70\"");
+  run_case("negative Es", bcs, "--set \"Active law/BCS/Es=-3e6\"");
+  run_case("negative katp", bcs, "--set \"Active law/BCS/katp=-35\"");
+  run_case("n0 above one", bcs, "--set \"Active law/BCS/n0=1.5\"");
+  run_case("APD longer than the heart period", bcs,
+           "--set \"Activation/Action potential duration=0.9\"");
+  write_file("depol_short.txt", "0.1\n0.2\n0.3\n");
+  run_case("depolarization file of the wrong length", bcs,
+           "--set \"Activation/Depolarization time file=depol_short.txt\"");
+  write_file("depol_bad.txt", "0.1 0.2 0.3\n0.4 abc 0.5\n");
+  run_case("depolarization file with a bad number", bcs,
+           "--set \"Activation/Depolarization time file=depol_bad.txt\"");
+  run_case("missing depolarization file", bcs,
+           "--set \"Activation/Depolarization time file=no_such_file.txt\"");
+  write_file("fibres_short.txt", "1 0 0\n");
+  run_case("fibre file of the wrong length", good_scene,
+           "--set \"Fibres/File name=fibres_short.txt\"");
   run_case("unknown override", good_scene, "--set Mesh/Colour=red");
   run_case("override out of range", good_scene, "--set \"Time/Time step=-1\"");
   deallog << "missing scene file: exit status " << run_sarcomere("no_such_scene.prm", output) << std::endl

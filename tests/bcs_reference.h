@@ -191,6 +191,8 @@ namespace bcs_reference
         check(IDASetUserData(mem, &data), "IDASetUserData");
         check(IDASetMaxNumSteps(mem, 1000000), "IDASetMaxNumSteps");
         check(IDARootInit(mem, 1, ida_root), "IDARootInit");
+        // dec/dt = 0 identically at rest: no warning about it.
+        check(IDASetNoInactiveRootWarn(mem), "IDASetNoInactiveRootWarn");
       }
     else
       {
@@ -201,6 +203,8 @@ namespace bcs_reference
         check(ARKStepSetOrder(mem, 5), "ARKStepSetOrder");
         check(ARKStepSetMaxNumSteps(mem, 1000000), "ARKStepSetMaxNumSteps");
         check(ARKStepRootInit(mem, 1, ark_root), "ARKStepRootInit");
+        check(ARKStepSetNoInactiveRootWarn(mem),
+              "ARKStepSetNoInactiveRootWarn");
       }
 
     // Times closer than this are the same (switches that fall on outputs).

@@ -29,10 +29,10 @@ namespace
   {
     if (id == TruncatedEllipsoid::base_id)
       return std::abs(x[2] - geometry.base_z);
-    const double t  = id == TruncatedEllipsoid::endocardium_id ? 0. : 1.;
-    const double a  = geometry.short_radius(t), c = geometry.long_radius(t);
-    const double g  = (x[0] * x[0] + x[1] * x[1]) / (a * a) +
-                     x[2] * x[2] / (c * c) - 1.;
+    const double t = id == TruncatedEllipsoid::endocardium_id ? 0. : 1.;
+    const double a = geometry.short_radius(t), c = geometry.long_radius(t);
+    const double g =
+      (x[0] * x[0] + x[1] * x[1]) / (a * a) + x[2] * x[2] / (c * c) - 1.;
     const double gx = 2. * x[0] / (a * a), gy = 2. * x[1] / (a * a),
                  gz = 2. * x[2] / (c * c);
     return std::abs(g) / std::sqrt(gx * gx + gy * gy + gz * gz);
@@ -48,7 +48,8 @@ namespace
         for (const unsigned int v : face->vertex_indices())
           distance[face->boundary_id()] =
             std::max(distance[face->boundary_id()],
-                     distance_from_surface(face->vertex(v), face->boundary_id()));
+                     distance_from_surface(face->vertex(v),
+                                           face->boundary_id()));
     return distance;
   }
 
@@ -57,7 +58,7 @@ namespace
   std::map<types::boundary_id, double>
   mapped_distances(const Triangulation<3> &tria, const Mapping<3> &mapping)
   {
-    const FE_Q<3> fe(1);
+    const FE_Q<3>                        fe(1);
     FEFaceValues<3>                      fe_face_values(mapping,
                                    fe,
                                    QGauss<2>(3),
@@ -70,7 +71,8 @@ namespace
             fe_face_values.reinit(cell, f);
             const types::boundary_id id = cell->face(f)->boundary_id();
             for (const Point<3> &x : fe_face_values.get_quadrature_points())
-              distance[id] = std::max(distance[id], distance_from_surface(x, id));
+              distance[id] =
+                std::max(distance[id], distance_from_surface(x, id));
           }
     return distance;
   }
@@ -85,10 +87,10 @@ namespace
   VolumeAndQuality
   integrate(const Triangulation<3> &tria, const Mapping<3> &mapping)
   {
-    const FE_Q<3> fe(1);
-    const QGauss<3>     quadrature(4);
-    FEValues<3>         fe_values(mapping, fe, quadrature, update_JxW_values);
-    VolumeAndQuality    result{0., 1e300, 1e300};
+    const FE_Q<3>    fe(1);
+    const QGauss<3>  quadrature(4);
+    FEValues<3>      fe_values(mapping, fe, quadrature, update_JxW_values);
+    VolumeAndQuality result{0., 1e300, 1e300};
     for (const auto &cell : tria.active_cell_iterators())
       {
         fe_values.reinit(cell);
@@ -109,13 +111,12 @@ namespace
 
   void
   print_distances(const std::string                          &label,
-                  const std::map<types::boundary_id, double> &distance,
-                  const double                                tolerance)
+                  const std::map<types::boundary_id, double> &distance)
   {
     for (const auto &[id, d] : distance)
-      deallog << label << " boundary id " << int(id) << " " << d
-              << ": max distance < " << tolerance << ": "
-              << (d < tolerance ? "yes" : "no") << std::endl;
+      deallog << label << ", boundary id " << int(id)
+              << ": max vertex distance from the surface < 1e-10: "
+              << (d < 1e-10 ? "yes" : "no") << std::endl;
   }
 } // namespace
 
@@ -141,19 +142,19 @@ main()
       deallog << "n_transmural " << n_transmural << " n_refinements "
               << n_refinements << ": " << tria.n_active_cells() << " cells, "
               << tria.n_vertices() << " vertices, boundary faces (base, endo, "
-              << "epi) " << n_faces[0] << " " << n_faces[1] << " "
-              << n_faces[2] << std::endl;
+              << "epi) " << n_faces[0] << " " << n_faces[1] << " " << n_faces[2]
+              << std::endl;
     }
 
   // Boundary vertices on the exact surfaces, before and after refinement.
   {
     Triangulation<3> tria;
     make_truncated_ellipsoid(tria, geometry, 2, 2);
-    print_distances("generated", vertex_distances(tria), 1e-10);
+    print_distances("generated", vertex_distances(tria));
     tria.refine_global(1);
-    print_distances("refined once", vertex_distances(tria), 1e-10);
+    print_distances("refined once", vertex_distances(tria));
     tria.refine_global(1);
-    print_distances("refined twice", vertex_distances(tria), 1e-10);
+    print_distances("refined twice", vertex_distances(tria));
   }
 
   // Chart gradients against finite differences, along a mesh edge of each
@@ -161,9 +162,8 @@ main()
   {
     Triangulation<3> tria;
     make_truncated_ellipsoid(tria, geometry, 1, 1);
-    for (const types::manifold_id id :
-         {TruncatedEllipsoid::polar_manifold_id,
-          TruncatedEllipsoid::apex_manifold_id})
+    for (const types::manifold_id id : {TruncatedEllipsoid::polar_manifold_id,
+                                        TruncatedEllipsoid::apex_manifold_id})
       {
         double max_error = 0;
         for (const auto &cell : tria.active_cell_iterators())
@@ -171,17 +171,17 @@ main()
             for (const unsigned int l : cell->line_indices())
               {
                 const Manifold<3> &manifold = tria.get_manifold(id);
-                const Point<3>     x1 = cell->line(l)->vertex(0);
-                const Point<3>     x2 = cell->line(l)->vertex(1);
+                const Point<3>     x1       = cell->line(l)->vertex(0);
+                const Point<3>     x2       = cell->line(l)->vertex(1);
                 const Tensor<1, 3> tangent =
                   manifold.get_tangent_vector(x1, x2);
                 const double   epsilon = 1e-6;
                 const Point<3> x_epsilon =
                   manifold.get_intermediate_point(x1, x2, epsilon);
-                max_error = std::max(max_error,
-                                     ((x_epsilon - x1) / epsilon - tangent)
-                                         .norm() /
-                                       tangent.norm());
+                max_error =
+                  std::max(max_error,
+                           ((x_epsilon - x1) / epsilon - tangent).norm() /
+                             tangent.norm());
               }
         deallog << "manifold " << int(id)
                 << ": tangent vs finite difference, relative error < 1e-4: "
@@ -194,8 +194,7 @@ main()
     Triangulation<3> tria;
     make_truncated_ellipsoid(tria, geometry, 1, 1);
     const MappingQ<3> mapping_q1(1), mapping_q2(2);
-    double            previous_error_q1 = 0, previous_error_q2 = 0,
-           previous_fit = 0;
+    double previous_error_q1 = 0, previous_error_q2 = 0, previous_fit = 0;
     for (unsigned int level = 0; level < 4; ++level)
       {
         if (level > 0)
@@ -212,22 +211,22 @@ main()
 
         deallog << "refinement " << level << ": " << tria.n_active_cells()
                 << " cells" << std::endl;
-        deallog << "  MappingQ(2): volume " << q2.volume
-                << ", relative error " << error_q2;
+        deallog << "  MappingQ(2): volume " << q2.volume << ", relative error "
+                << error_q2;
         if (level > 0)
           deallog << ", order " << std::log2(previous_error_q2 / error_q2);
         deallog << std::endl;
         deallog << "  MappingQ(2): min JxW > 0: "
                 << (q2.min_jxw > 0 ? "yes" : "no")
-                << ", min det J / max det J in a cell "
-                << q2.min_jacobian_ratio << std::endl;
+                << ", min det J / max det J in a cell " << q2.min_jacobian_ratio
+                << std::endl;
         deallog << "  MappingQ(2): max distance of boundary quadrature "
                 << "points from their surface " << fit;
         if (level > 0)
           deallog << ", order " << std::log2(previous_fit / fit);
         deallog << std::endl;
-        deallog << "  MappingQ(1): volume " << q1.volume
-                << ", relative error " << error_q1;
+        deallog << "  MappingQ(1): volume " << q1.volume << ", relative error "
+                << error_q1;
         if (level > 0)
           deallog << ", order " << std::log2(previous_error_q1 / error_q1);
         deallog << std::endl;

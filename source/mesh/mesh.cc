@@ -7,6 +7,7 @@
 #include <sarcomere/scene.h>
 
 #include <fstream>
+#include <sstream>
 
 namespace sarcomere
 {
@@ -94,6 +95,83 @@ namespace sarcomere
     prm.leave_subsection();
   }
 
+  namespace
+  {
+    // A sanity check of a Gmsh file before deal.II's reader sees it: the
+    // format header, and node and element counts that are integers the file
+    // can hold (a corrupt count would make the reader allocate without
+    // bound). Throws a message naming the file.
+    void
+    check_msh_file(const std::string &file)
+    {
+      std::ifstream in(file);
+      const auto    fail = [&](const std::string &what) {
+        AssertThrow(false,
+                    ExcMessage("The mesh file " + file + " (Mesh/File name) is not a valid "
+                               "ASCII Gmsh file: " + what + "."));
+      };
+      in.seekg(0, std::ios::end);
+      const double size = in.tellg();
+      in.seekg(0);
+      std::string line;
+      std::getline(in, line);
+      if (Utilities::trim(line) != "$MeshFormat")
+        fail("it does not start with $MeshFormat");
+      double version = 0;
+      int    binary  = -1;
+      in >> version >> binary;
+      if (!in || (version != 2.2 && !(version >= 4 && version < 5)))
+        fail("unsupported format version (2.2 and 4.x are read)");
+      if (binary != 0)
+        fail("binary files are not supported, write ASCII");
+      for (const std::string section : {"$Nodes", "$Elements"})
+        {
+          in.clear();
+          in.seekg(0);
+          bool found = false;
+          while (std::getline(in, line))
+            if (Utilities::trim(line) == section)
+              {
+                found = true;
+                break;
+              }
+          if (!found)
+            fail("it has no " + section + " section");
+          std::getline(in, line);
+          std::istringstream counts(line);
+          std::vector<long>  numbers;
+          std::string        word;
+          while (counts >> word)
+            {
+              std::size_t used  = 0;
+              long        value = -1;
+              try
+                {
+                  value = std::stol(word, &used);
+                }
+              catch (...)
+                {}
+              if (used != word.size() || value < 0 || value > size)
+                fail("the " + section + " header '" + Utilities::trim(line) +
+                     "' is not a list of counts");
+              numbers.push_back(value);
+            }
+          if (numbers.size() != (version < 3 ? 1u : 4u))
+            fail("the " + section + " header '" + Utilities::trim(line) + "' is malformed");
+          std::string end = "$End" + section.substr(1);
+          bool        closed = false;
+          while (std::getline(in, line))
+            if (Utilities::trim(line) == end)
+              {
+                closed = true;
+                break;
+              }
+          if (!closed)
+            fail("the " + section + " section is not closed by " + end);
+        }
+    }
+  } // namespace
+
   void
   make_mesh(const MeshParameters &parameters, Triangulation<3> &triangulation)
   {
@@ -133,6 +211,7 @@ namespace sarcomere
         AssertThrow(in.good(),
                     ExcMessage("Cannot open the mesh file " +
                                parameters.file_name + " (Mesh/File name)."));
+        check_msh_file(parameters.file_name);
         GridIn<3> grid_in(triangulation);
         try
           {

@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+
 #include <deal.II/base/numbers.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
@@ -58,7 +59,7 @@ namespace sarcomere
     for (unsigned int iteration = 0; iteration < 200; ++iteration)
       {
         const double rs = short_radius(t), rl = long_radius(t);
-        const double g  = rho2 / (rs * rs) + z2 / (rl * rl) - 1.;
+        const double g = rho2 / (rs * rs) + z2 / (rl * rl) - 1.;
         const double dg =
           -2. * rho2 * drs / (rs * rs * rs) - 2. * z2 * drl / (rl * rl * rl);
         AssertThrow(dg < 0,
@@ -115,10 +116,10 @@ namespace sarcomere
                                const Point<3>           &chart_point)
     {
       const double xi = chart_point[0], eta = chart_point[1],
-                   t = chart_point[2];
+                   t  = chart_point[2];
       const double rs = geometry.short_radius(t), rl = geometry.long_radius(t);
-      const double T  = stereographic_scale(geometry, t);
-      const double D  = 1. + T * T * (xi * xi + eta * eta);
+      const double T = stereographic_scale(geometry, t);
+      const double D = 1. + T * T * (xi * xi + eta * eta);
       return Point<3>(2. * rs * T * xi / D,
                       2. * rs * T * eta / D,
                       rl - 2. * rl / D);
@@ -142,7 +143,7 @@ namespace sarcomere
                            const Point<3>           &chart_point)
     {
       const double xi = chart_point[0], eta = chart_point[1],
-                   t = chart_point[2];
+                   t  = chart_point[2];
       const double rs = geometry.short_radius(t), rl = geometry.long_radius(t);
       const double drs = geometry.epi_short - geometry.endo_short;
       const double drl = geometry.epi_long - geometry.endo_long;
@@ -151,8 +152,8 @@ namespace sarcomere
       const double T   = stereographic_scale(geometry, t);
       const double dT  = dc / (T * (1. - c) * (1. - c));
       const double A = 2. * rs * T, dA = 2. * (drs * T + rs * dT);
-      const double q = xi * xi + eta * eta;
-      const double D = 1. + T * T * q;
+      const double q    = xi * xi + eta * eta;
+      const double D    = 1. + T * T * q;
       const double D_xi = 2. * T * T * xi, D_eta = 2. * T * T * eta,
                    D_t = 2. * T * dT * q;
 
@@ -242,10 +243,11 @@ namespace sarcomere
       DerivativeForm<1, 3, 3>
       push_forward_gradient(const Point<3> &chart_point) const override
       {
-        const double s = chart_point[0], v = chart_point[1];
-        const double cv = std::cos(v), sv = std::sin(v);
-        const DerivativeForm<1, 3, 3> G = stereographic_gradient(
-          geometry, Point<3>(s * cv, s * sv, chart_point[2]));
+        const double                  s = chart_point[0], v = chart_point[1];
+        const double                  cv = std::cos(v), sv = std::sin(v);
+        const DerivativeForm<1, 3, 3> G =
+          stereographic_gradient(geometry,
+                                 Point<3>(s * cv, s * sv, chart_point[2]));
         DerivativeForm<1, 3, 3> J;
         for (unsigned int i = 0; i < 3; ++i)
           {
@@ -260,11 +262,11 @@ namespace sarcomere
       const TruncatedEllipsoid geometry;
     };
 
-    // Corner radius of the central square of the reference disk: chosen so
-    // that at every refinement the apex cells, and the curved blocks next to
-    // them and at the base, have comparable sizes (the stereographic map
-    // stretches about 16 mm per unit s at the apex and 17 mm at the base).
-    constexpr double central_square_radius = 0.4;
+    // Corner radius of the central square of the reference disk (the unit
+    // circle is the base). Chosen by the ratio of the longest to the
+    // shortest in-surface edge of a cell, worst over the mesh: about 2.0 with
+    // 0.5, against 2.5 with 0.4 and 2.3 with 0.6, at every refinement.
+    constexpr double central_square_radius = 0.5;
   } // namespace
 
   void
@@ -285,8 +287,8 @@ namespace sarcomere
     // of the charts would give in the surface directions.
     Triangulation<2> disk;
     {
-      const double         a = central_square_radius / std::sqrt(2.);
-      const double         r = 1. / std::sqrt(2.);
+      const double          a        = central_square_radius / std::sqrt(2.);
+      const double          r        = 1. / std::sqrt(2.);
       std::vector<Point<2>> vertices = {Point<2>(-a, -a),
                                         Point<2>(a, -a),
                                         Point<2>(-a, a),
@@ -307,6 +309,8 @@ namespace sarcomere
       for (unsigned int c = 0; c < 5; ++c)
         for (unsigned int v = 0; v < 4; ++v)
           cells[c].vertices[v] = cell_vertices[c][v];
+      // Shared edges must have the same direction in both cells.
+      GridTools::consistently_order_cells(cells);
       disk.create_triangulation(vertices, cells, SubCellData());
 
       for (const auto &cell : disk.active_cell_iterators())
@@ -326,10 +330,7 @@ namespace sarcomere
     // coordinate is 1 - t, which keeps the cells positively oriented (the
     // outward direction t points to -z at the apex).
     tria.clear();
-    GridGenerator::extrude_triangulation(flat_disk,
-                                         n_transmural + 1,
-                                         1.,
-                                         tria);
+    GridGenerator::extrude_triangulation(flat_disk, n_transmural + 1, 1., tria);
 
     // 3. Manifold ids (polar chart first, then the apex column, whose faces
     // with the polar blocks stay Cartesian) and boundary ids, both decided in

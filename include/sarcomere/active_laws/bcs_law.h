@@ -1,7 +1,8 @@
 // The Bestel-Clement-Sorine (BCS) sarcomere law at one quadrature point
 // (MODEL.md §2) and its implicit time discretisations (MODEL.md §3).
-// Equations (B1)-(B4) and the discrete schemes (BE1)-(BE3), (MP1)-(MP3) are
-// written out in doc/bcs_time_discretisation.md.
+// Equations (B1)-(B4), the step-averaged command (E1), the discrete schemes
+// (BE1)-(BE4), (MP1)-(MP4) and the tangent (T) are written out in
+// doc/bcs_time_discretisation.md.
 #ifndef sarcomere_active_laws_bcs_law_h
 #define sarcomere_active_laws_bcs_law_h
 
@@ -38,8 +39,9 @@ namespace sarcomere
 
   enum class BCSTimeScheme
   {
-    backward_euler, // (BE1)-(BE3): first order, L-stable
-    midpoint        // (MP1)-(MP3): second order, L-stable, kc >= 0
+    backward_euler, // (BE1)-(BE4): first order, L-stable, kc >= 0
+    midpoint // (MP1)-(MP4): second order (sigma_1D: up to the viscous lag of
+             // doc §7), L-stable, kc >= 0
   };
 
   /**

@@ -1,5 +1,5 @@
 // Electrical command u(t) of the Bestel-Clement-Sorine law (MODEL.md §2),
-// averaged exactly over a time step. See doc/bcs_time_discretisation.md.
+// averaged exactly over a time step: (E1) of doc/bcs_time_discretisation.md.
 #ifndef sarcomere_active_laws_electrical_command_h
 #define sarcomere_active_laws_electrical_command_h
 
