@@ -71,7 +71,7 @@ main()
            "--set \"Activation/Depolarization time file=no_such_file.txt\"");
   write_file("fibres_short.txt", "1 0 0\n");
   run_case("fibre file of the wrong length", good_scene,
-           "--set \"Fibres/File name=fibres_short.txt\"");
+           "--set Fibres/Source=file --set \"Fibres/File name=fibres_short.txt\"");
   run_case("unknown override", good_scene, "--set Mesh/Colour=red");
   run_case("override out of range", good_scene, "--set \"Time/Time step=-1\"");
   deallog << "missing scene file: exit status " << run_sarcomere("no_such_scene.prm", output) << std::endl

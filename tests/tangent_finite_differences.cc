@@ -14,13 +14,14 @@
 using namespace sarcomere;
 
 void
-check(const std::string &name, const std::string &settings)
+check(const std::string &name, const std::string &settings, const std::string &mesh =
+        "subsection Mesh\n set Subdivisions = 2, 2, 1\n set Upper corner = "
+        "2, 1, 0.5\n set Distortion = 0.2\nend\n"
+        "subsection Boundary conditions\n set Dirichlet = 0: xyz\n"
+        " set Pressure boundary ids = 4, 3\n set Pressure = 0.3\nend\n")
 {
   write_file("scene.prm",
-             "subsection Mesh\n set Subdivisions = 2, 2, 1\n set Upper corner = "
-             "2, 1, 0.5\n set Distortion = 0.2\nend\n"
-             "subsection Boundary conditions\n set Dirichlet = 0: xyz\n"
-             " set Pressure boundary ids = 4, 3\n set Pressure = 0.3\nend\n"
+             mesh +
              "subsection Fibres\n set Direction = 1; 0.5*x; 0.2\nend\n"
              "subsection Active law\n set Type = prescribed tension\n"
              " set Tension = 0.5 + 0.2*y\nend\n"
@@ -88,4 +89,10 @@ main()
   check("Guccione Q1 hexahedra, penalty", guccione_penalty + q1);
   check("Guccione P2/P1 tetrahedra", guccione_exact + tets);
   check("Guccione P2 tetrahedra, penalty", guccione_penalty + tets);
+  const std::string ellipsoid =
+    "subsection Mesh\n set Type = truncated ellipsoid\n set Ellipsoid transmural cells = 1\n"
+    " set Ellipsoid surface refinements = 1\nend\n"
+    "subsection Boundary conditions\n set Dirichlet = 0: xyz\n"
+    " set Pressure boundary ids = 1\n set Pressure = 3\nend\n";
+  check("Guccione Q2/Q1 truncated ellipsoid, endocardial pressure", guccione_exact, ellipsoid);
 }

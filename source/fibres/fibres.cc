@@ -13,6 +13,24 @@ namespace sarcomere
   {
     prm.enter_subsection("Fibres");
     {
+      prm.declare_entry("Source",
+                        "expression",
+                        Patterns::Selection("expression|file|ellipsoid helix"),
+                        "Where the fibres come from: the Direction expression; "
+                        "the File name; or the rule of Land et al. 2015 on the "
+                        "truncated ellipsoid of the Mesh subsection, helix "
+                        "angle alpha = alpha_endo + (alpha_epi - alpha_endo) t "
+                        "in the transmural coordinate t (doc/geometry.md).");
+      prm.declare_entry("Helix angle endocardium",
+                        "90",
+                        Patterns::Double(-180, 180),
+                        "alpha at t = 0 for Source = ellipsoid helix "
+                        "[degrees].");
+      prm.declare_entry("Helix angle epicardium",
+                        "-90",
+                        Patterns::Double(-180, 180),
+                        "alpha at t = 1 for Source = ellipsoid helix "
+                        "[degrees].");
       prm.declare_entry("Direction",
                         "1; 0; 0",
                         Patterns::Anything(),
@@ -22,10 +40,9 @@ namespace sarcomere
       prm.declare_entry("File name",
                         "",
                         Patterns::Anything(),
-                        "If not empty, fibres from this text file (three "
-                        "numbers per vertex or per cell, in mesh order, "
-                        "relative to the scene's folder) instead of the "
-                        "expression.");
+                        "For Source = file: a text file with three numbers "
+                        "per vertex or per cell, in mesh order, relative to "
+                        "the scene's folder.");
       prm.declare_entry("File data",
                         "per vertex",
                         Patterns::Selection("per vertex|per cell"),
@@ -40,18 +57,28 @@ namespace sarcomere
   FibreParameters::parse_parameters(ParameterHandler &prm, const std::string &scene_directory)
   {
     prm.enter_subsection("Fibres");
+    source    = prm.get("Source");
     direction = prm.get("Direction");
     file      = prm.get("File name");
+    AssertThrow(source != "file" || !file.empty(),
+                ExcMessage("Fibres/File name is required with Fibres/Source = file."));
     if (!file.empty())
       file = resolve_path(scene_directory, file);
+    helix_endo = prm.get_double("Helix angle endocardium");
+    helix_epi  = prm.get_double("Helix angle epicardium");
     per_cell = prm.get("File data") == "per cell";
     prm.leave_subsection();
   }
 
-  FibreField::FibreField(const FibreParameters &parameters, const Triangulation<3> &triangulation)
+  FibreField::FibreField(const FibreParameters    &parameters,
+                         const Triangulation<3>   &triangulation,
+                         const TruncatedEllipsoid &ellipsoid)
     : parameters(parameters)
+    , ellipsoid(ellipsoid)
   {
-    if (parameters.file.empty())
+    if (parameters.source == "ellipsoid helix")
+      return;
+    if (parameters.source == "expression")
       {
         expression = make_function_parser<3>(parameters.direction, 3, "x,y,z", "Fibres/Direction");
         return;
@@ -82,7 +109,12 @@ namespace sarcomere
     for (unsigned int q = 0; q < n_q; ++q)
       {
         Tensor<1, 3> f;
-        if (expression)
+        if (parameters.source == "ellipsoid helix")
+          f = helix_fibre_direction(linear_values.quadrature_point(q),
+                                    ellipsoid,
+                                    parameters.helix_endo,
+                                    parameters.helix_epi);
+        else if (expression)
           for (unsigned int d = 0; d < 3; ++d)
             f[d] = expression->value(linear_values.quadrature_point(q), d);
         else if (parameters.per_cell)
@@ -96,8 +128,9 @@ namespace sarcomere
             std::ostringstream where;
             where << linear_values.quadrature_point(q);
             AssertThrow(false,
-                        ExcMessage((expression ? std::string("Fibres/Direction") :
-                                                 "The fibres of " + parameters.file) +
+                        ExcMessage((parameters.source == "file" ?
+                                      "The fibres of " + parameters.file :
+                                      "Fibres/" + std::string(expression ? "Direction" : "Source")) +
                                    " have zero length at the point (" + where.str() + ")."));
           }
         fibres[q] = f / norm;

@@ -18,11 +18,14 @@ namespace sarcomere
     {
       prm.declare_entry("Type",
                         "box",
-                        Patterns::Selection("box|box tetrahedra|gmsh"),
+                        Patterns::Selection("box|box tetrahedra|gmsh|truncated ellipsoid"),
                         "box: hexahedra on [lower, upper corner]; box "
                         "tetrahedra: the same box, each hexahedron split into "
-                        "5 tetrahedra; gmsh: read File name (.msh), physical "
-                        "surface tags become boundary ids.");
+                        "5 tetrahedra; gmsh: read File name (ASCII .msh 2.2 or "
+                        "4.x), physical surface tags become boundary ids; "
+                        "truncated ellipsoid: the hexahedral left-ventricle "
+                        "wall of Land et al. 2015 (base 0, endocardium 1, "
+                        "epicardium 2).");
       prm.declare_entry("Lower corner",
                         "0, 0, 0",
                         Patterns::List(Patterns::Double(), 3, 3),
@@ -51,6 +54,30 @@ namespace sarcomere
                         Patterns::Double(0, 0.4),
                         "Random displacement of interior vertices, as a "
                         "fraction of the local cell size (patch tests) [-].");
+      prm.declare_entry("Ellipsoid endocardial radii",
+                        "7, 17",
+                        Patterns::List(Patterns::Double(0), 2, 2),
+                        "Short (x, y) and long (z) radius of the endocardium "
+                        "[length unit].");
+      prm.declare_entry("Ellipsoid epicardial radii",
+                        "10, 20",
+                        Patterns::List(Patterns::Double(0), 2, 2),
+                        "Short and long radius of the epicardium [length "
+                        "unit].");
+      prm.declare_entry("Ellipsoid base z",
+                        "5",
+                        Patterns::Double(),
+                        "Height of the base plane that truncates the "
+                        "ellipsoids [length unit].");
+      prm.declare_entry("Ellipsoid transmural cells",
+                        "2",
+                        Patterns::Integer(1, 64),
+                        "Cells through the wall [-].");
+      prm.declare_entry("Ellipsoid surface refinements",
+                        "2",
+                        Patterns::Integer(0, 6),
+                        "Refinements along the wall only: 4 * 2^n cells "
+                        "around the circumference [-].");
       prm.declare_entry("Scaling",
                         "1",
                         Patterns::Double(0, Patterns::Double::max_double_value),
@@ -88,6 +115,31 @@ namespace sarcomere
       distortion         = prm.get_double("Distortion");
       scaling            = prm.get_double("Scaling");
       AssertThrow(scaling > 0, ExcMessage("Mesh/Scaling must be > 0."));
+      const auto endo = Utilities::string_to_double(
+        Utilities::split_string_list(prm.get("Ellipsoid endocardial radii")));
+      const auto epi = Utilities::string_to_double(
+        Utilities::split_string_list(prm.get("Ellipsoid epicardial radii")));
+      ellipsoid.endo_short = endo[0];
+      ellipsoid.endo_long  = endo[1];
+      ellipsoid.epi_short  = epi[0];
+      ellipsoid.epi_long   = epi[1];
+      ellipsoid.base_z     = prm.get_double("Ellipsoid base z");
+      ellipsoid_transmural_cells    = prm.get_integer("Ellipsoid transmural cells");
+      ellipsoid_surface_refinements = prm.get_integer("Ellipsoid surface refinements");
+      if (type == "truncated ellipsoid")
+        {
+          AssertThrow(ellipsoid.epi_short > ellipsoid.endo_short &&
+                        ellipsoid.epi_long > ellipsoid.endo_long,
+                      ExcMessage("Mesh/Ellipsoid epicardial radii must exceed the "
+                                 "endocardial radii."));
+          AssertThrow(std::abs(ellipsoid.base_z) < ellipsoid.endo_long,
+                      ExcMessage("Mesh/Ellipsoid base z must cut the endocardium "
+                                 "(|z| < its long radius)."));
+          AssertThrow(scaling == 1 && distortion == 0,
+                      ExcMessage("Mesh/Scaling and Mesh/Distortion would move the "
+                                 "ellipsoid off its exact surfaces: change the "
+                                 "Ellipsoid radii instead."));
+        }
       AssertThrow(type != "gmsh" || !file_name.empty(),
                   ExcMessage("Mesh/File name is required with Mesh/Type = "
                              "gmsh."));
@@ -205,6 +257,11 @@ namespace sarcomere
                   face->set_boundary_id(2 * d + 1);
               }
       }
+    else if (parameters.type == "truncated ellipsoid")
+      make_truncated_ellipsoid(triangulation,
+                               parameters.ellipsoid,
+                               parameters.ellipsoid_transmural_cells,
+                               parameters.ellipsoid_surface_refinements);
     else
       {
         std::ifstream in(parameters.file_name);

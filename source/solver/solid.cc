@@ -87,6 +87,7 @@ namespace sarcomere
 
   struct Solid::CopyData
   {
+    std::string                          failure; // empty if the cell succeeded
     FullMatrix<double>                   cell_matrix;
     Vector<double>                       cell_residual;
     std::vector<types::global_dof_index> dof_indices;
@@ -155,7 +156,9 @@ namespace sarcomere
       }
     else
       {
-        mapping = std::make_unique<MappingQ<3>>(k);
+        // Quadratic geometry on curved meshes (the ellipsoid) even for Q1.
+        mapping = std::make_unique<MappingQ<3>>(
+          scene.mesh.type == "truncated ellipsoid" ? std::max(k, 2u) : k);
         linear_fe = std::make_unique<FE_Q<3>>(1);
         fe = mixed ? std::make_unique<FESystem<3>>(FE_Q<3>(k), 3, FE_Q<3>(k - 1), 1) :
                      std::make_unique<FESystem<3>>(FE_Q<3>(k), 3);
@@ -176,6 +179,13 @@ namespace sarcomere
   {
     make_mesh(scene.mesh, triangulation);
     scene.boundary_conditions.check_against(triangulation);
+    {
+      const auto ids = triangulation.get_boundary_ids();
+      for (const auto id : scene.output.cavity_ids)
+        AssertThrow(std::find(ids.begin(), ids.end(), id) != ids.end(),
+                    ExcMessage("Postprocessing/Cavity boundary ids names boundary id " +
+                               std::to_string(id) + ", which the mesh does not have."));
+    }
     make_finite_element();
 
     dof_handler.distribute_dofs(*fe);
@@ -214,6 +224,8 @@ namespace sarcomere
     if (scene.active_law.type != ActiveLawType::none)
       for (const char *c : {"mean_active_stress", "max_active_stress"})
         columns.push_back(c);
+    if (!scene.output.cavity_ids.empty())
+      columns.push_back("cavity_volume");
     for (const auto &[label, x] : scene.output.points)
       for (const char *c : {":x", ":y", ":z"})
         columns.push_back(label + c);
@@ -223,7 +235,7 @@ namespace sarcomere
   void
   Solid::setup_quadrature_point_data()
   {
-    fibres = std::make_unique<FibreField>(scene.fibres, triangulation);
+    fibres = std::make_unique<FibreField>(scene.fibres, triangulation, scene.mesh.ellipsoid);
     FEValues<3> linear_values(*mapping, *linear_fe, quadrature,
                               update_values | update_quadrature_points);
     quadrature_point_data.initialize(triangulation.begin_active(),
@@ -400,6 +412,40 @@ namespace sarcomere
                                "' (" + where.str() + ") lies outside the mesh."));
         located_points.push_back(located);
       }
+  }
+
+  // V = -1/3 int_Gamma (x - x0) . cof(F) N dA over the cavity surface, whose
+  // outward normal N points into the cavity; the closing plane through x0
+  // adds nothing since (x - x0) . n = 0 on it.
+  double
+  Solid::cavity_volume() const
+  {
+    FEFaceValues<3> fe_face_values(*mapping, *fe, face_quadrature,
+                                   update_values | update_gradients | update_normal_vectors |
+                                     update_JxW_values | update_quadrature_points);
+    std::vector<Tensor<2, 3>> grad_u(face_quadrature.size());
+    std::vector<Tensor<1, 3>> u(face_quadrature.size());
+    const auto               &ids    = scene.output.cavity_ids;
+    double                    volume = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        if (cell->face(f)->at_boundary() &&
+            std::find(ids.begin(), ids.end(), cell->face(f)->boundary_id()) != ids.end())
+          {
+            fe_face_values.reinit(cell, f);
+            fe_face_values[FEValuesExtractors::Vector(0)].get_function_gradients(solution, grad_u);
+            fe_face_values[FEValuesExtractors::Vector(0)].get_function_values(solution, u);
+            for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+              {
+                const Tensor<2, 3> F = unit_symmetric_tensor<3>() + grad_u[q];
+                const Tensor<1, 3> x =
+                  fe_face_values.quadrature_point(q) + u[q] - scene.output.cavity_base_point;
+                volume -= x * (determinant(F) * transpose(invert(F)) *
+                               fe_face_values.normal_vector(q)) *
+                          fe_face_values.JxW(q) / 3.;
+              }
+          }
+    return volume;
   }
 
   std::vector<Point<3>>
@@ -615,16 +661,33 @@ namespace sarcomere
       *matrix = 0;
     force_scale = 0;
 
-    const bool tangent = matrix != nullptr;
+    const bool  tangent = matrix != nullptr;
+    std::string failure;
     WorkStream::run(
       dof_handler.begin_active(),
       dof_handler.end(),
       [&](const typename DoFHandler<3>::active_cell_iterator &cell,
           ScratchData                                         &scratch,
           CopyData                                            &copy) {
-        local_assemble(cell, scratch, copy, u, t, tangent);
+        // Exceptions do not leave WorkStream's worker threads: a failing
+        // cell (an inverted element, a failed local BCS solve) is reported
+        // through its copy data and rethrown below on the calling thread.
+        copy.failure.clear();
+        try
+          {
+            local_assemble(cell, scratch, copy, u, t, tangent);
+          }
+        catch (const std::exception &exc)
+          {
+            copy.failure = error_message(exc);
+          }
       },
       [&](const CopyData &copy) {
+        if (!copy.failure.empty())
+          {
+            failure = copy.failure;
+            return;
+          }
         for (const double r : copy.cell_residual)
           force_scale = std::max(force_scale, std::abs(r));
         if (tangent)
@@ -637,6 +700,7 @@ namespace sarcomere
       },
       ScratchData(*mapping, *fe, quadrature, face_quadrature),
       CopyData());
+    AssertThrow(failure.empty(), ExcMessage(failure));
   }
 
   NewtonReport
@@ -787,6 +851,8 @@ namespace sarcomere
         values.push_back(sum / stresses.size());
         values.push_back(max);
       }
+    if (!scene.output.cavity_ids.empty())
+      values.push_back(cavity_volume());
     for (const Point<3> &x : point_positions())
       for (unsigned int d = 0; d < 3; ++d)
         values.push_back(x[d]);
@@ -923,8 +989,11 @@ namespace sarcomere
             ++cuts;
             dt *= 0.5;
             std::cout << "  step to t = " << std::setprecision(8) << t_new
-                      << " did not converge: halving the step to " << dt
-                      << std::endl;
+                      << " did not converge (|R|:";
+            for (const double r : report.residuals)
+              std::cout << ' ' << std::scientific << std::setprecision(1) << r;
+            std::cout << std::defaultfloat << std::setprecision(6)
+                      << "): halving the step to " << dt << std::endl;
             continue;
           }
         t = t_new;
@@ -950,6 +1019,8 @@ namespace sarcomere
 
     std::cout << "summary: " << step << " steps, " << n_newton
               << " Newton iterations" << std::endl;
+    if (!scene.output.cavity_ids.empty())
+      std::cout << "  cavity volume: " << std::setprecision(7) << cavity_volume() << std::endl;
     const auto positions = point_positions();
     for (unsigned int i = 0; i < positions.size(); ++i)
       std::cout << "  point " << scene.output.points[i].first << ": "

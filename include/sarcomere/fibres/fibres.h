@@ -10,6 +10,8 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/tria.h>
 
+#include <sarcomere/mesh/truncated_ellipsoid.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,9 +22,12 @@ namespace sarcomere
 
   struct FibreParameters
   {
+    std::string source;    // expression | file | ellipsoid helix
     std::string direction; // three expressions of x, y, z separated by ';'
-    std::string file;      // if not empty: vectors from this file, absolute
+    std::string file;      // vectors from this file, absolute
     bool        per_cell;  // the file holds one vector per cell, else per vertex
+    double      helix_endo; // helix angle at the endocardium [degrees]
+    double      helix_epi;  // helix angle at the epicardium [degrees]
 
     static void
     declare_parameters(ParameterHandler &prm);
@@ -33,7 +38,10 @@ namespace sarcomere
   class FibreField
   {
   public:
-    FibreField(const FibreParameters &parameters, const Triangulation<3> &triangulation);
+    // `ellipsoid` defines the transmural coordinate of the helix rule.
+    FibreField(const FibreParameters    &parameters,
+               const Triangulation<3>   &triangulation,
+               const TruncatedEllipsoid &ellipsoid);
 
     // Unit fibres at the quadrature points of `cell`. `linear_values` holds
     // the values of the linear Lagrange element (Q1 or P1) on this cell at
@@ -46,6 +54,7 @@ namespace sarcomere
 
   private:
     const FibreParameters              parameters;
+    const TruncatedEllipsoid           ellipsoid;
     std::unique_ptr<FunctionParser<3>> expression;
     std::vector<Tensor<1, 3>>          data; // per vertex or per cell
   };

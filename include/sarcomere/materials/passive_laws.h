@@ -66,7 +66,12 @@ namespace sarcomere
   }
 
   // Transversely isotropic Guccione law (eq. 2.2): W = C/2 (e^Q - 1) with
-  //   Q = bf E_ff^2 + bt (E_ss^2 + E_nn^2 + 2 E_sn^2) + bfs (2 E_fs^2 + 2 E_fn^2).
+  //   Q = bf E_ff^2 + bt (E_ss^2 + E_nn^2 + 2 E_sn^2) + bfs (2 E_fs^2 + 2 E_fn^2),
+  // of the isochoric strain E = (J^-2/3 C - I)/2: the same as the full strain
+  // where J = 1, but it keeps the discrete volume change (J = 1 holds only
+  // weakly with Taylor-Hood elements, approximately with a penalty) out of
+  // the exponential. With the full strain, Newton's method stalls on Land
+  // Problem 2 at a third of the load.
   // Q is invariant under rotations of (s, n) about f, so it is written with
   // the invariants E_ff = f.E f, |E f|^2 and tr(E^2); no sheet direction is
   // needed:
@@ -81,7 +86,9 @@ namespace sarcomere
                   const double                bt,
                   const double                bfs)
   {
-    Tensor<2, 3, Number> E = 0.5 * transpose(F) * F;
+    const Number         half_J_m23 = 0.5 * std::pow(determinant(F), -2.0 / 3.0);
+    Tensor<2, 3, Number> E          = transpose(F) * F;
+    E *= half_J_m23;
     for (unsigned int d = 0; d < 3; ++d)
       E[d][d] -= 0.5;
     const Tensor<1, 3, Number> Ef     = E * fibre;

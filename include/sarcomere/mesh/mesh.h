@@ -6,6 +6,8 @@
 #include <deal.II/base/point.h>
 #include <deal.II/grid/tria.h>
 
+#include <sarcomere/mesh/truncated_ellipsoid.h>
+
 #include <string>
 #include <vector>
 
@@ -15,7 +17,7 @@ namespace sarcomere
 
   struct MeshParameters
   {
-    std::string               type;          // box | box tetrahedra | gmsh
+    std::string               type; // box | box tetrahedra | gmsh | truncated ellipsoid
     Point<3>                  lower_corner;  // box
     Point<3>                  upper_corner;  // box
     std::vector<unsigned int> subdivisions;  // box, per direction
@@ -23,6 +25,9 @@ namespace sarcomere
     unsigned int              global_refinements;
     double                    distortion;    // random interior distortion
     double                    scaling;       // applied to vertex coordinates
+    TruncatedEllipsoid        ellipsoid;     // truncated ellipsoid
+    unsigned int              ellipsoid_transmural_cells;
+    unsigned int              ellipsoid_surface_refinements;
 
     static void
     declare_parameters(ParameterHandler &prm);
@@ -33,6 +38,9 @@ namespace sarcomere
 
   // Box boundary ids: x=lower 0, x=upper 1, y=lower 2, y=upper 3, z=lower 4,
   // z=upper 5. Gmsh meshes take their boundary ids from physical surface tags.
+  // Truncated ellipsoid: base 0, endocardium 1, epicardium 2
+  // (doc/geometry.md), with manifolds that keep refined and quadratic cells
+  // on the exact surfaces.
   void
   make_mesh(const MeshParameters &parameters, Triangulation<3> &triangulation);
 } // namespace sarcomere

@@ -4,6 +4,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
+#include <deal.II/base/types.h>
 
 #include <string>
 #include <utility>
@@ -20,6 +21,8 @@ namespace sarcomere
     unsigned int interval;  // write a VTU every `interval` steps
     bool         print_timing;
     std::vector<std::pair<std::string, Point<3>>> points; // labelled points
+    std::vector<types::boundary_id> cavity_ids; // surfaces enclosing a cavity
+    Point<3>                        cavity_base_point; // on the closing plane
 
     static void
     declare_parameters(ParameterHandler &prm);

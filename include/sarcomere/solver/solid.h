@@ -124,6 +124,11 @@ namespace sarcomere
     {
       return zero_constraints;
     }
+    // Volume of the cavity enclosed by Postprocessing/Cavity boundary ids and
+    // the closing plane through the Cavity base point (eq. 5.1).
+    double
+    cavity_volume() const;
+
     // Deformed position of the labelled points of Postprocessing/Points.
     std::vector<Point<3>>
     point_positions() const;
