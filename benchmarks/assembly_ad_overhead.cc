@@ -73,7 +73,7 @@ main(int argc, char **argv)
   std::printf("neo-Hooke, Q%u hexahedra, %u cells, %u DoFs, 1 thread, mean of %u assemblies\n\n",
               degree, ad.cells, ad.dofs, repetitions);
   std::printf("| tangent | Jacobian + residual [ms] | residual only [ms] |\n|---|---|---|\n");
-  std::printf("| Sacado AD (dfad-dfad) | %.1f | %.1f |\n", 1e3 * ad.jacobian, 1e3 * ad.residual);
+  std::printf("| Sacado AD (SFad, 6 variables along C) | %.1f | %.1f |\n", 1e3 * ad.jacobian, 1e3 * ad.residual);
   std::printf("| hand-coded | %.1f | %.1f |\n", 1e3 * hand.jacobian, 1e3 * hand.residual);
   std::printf("| ratio AD / hand-coded | %.2f | %.2f |\n", ad.jacobian / hand.jacobian,
               ad.residual / hand.residual);

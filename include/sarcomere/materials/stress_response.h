@@ -25,7 +25,10 @@ namespace sarcomere
   };
 
   // Passive (plus pressure) response. With `tangent` false only P and the
-  // constraint are computed, with first-order AD.
+  // constraint are computed, with first-order AD. The energy is
+  // differentiated with respect to C = F^T F (doc/performance.md), so it must
+  // depend on F only through C, i.e. be objective, as every law in
+  // passive_laws.h is.
   void
   passive_response(const MaterialParameters &parameters,
                    const Tensor<2, 3>       &F,
