@@ -2,8 +2,7 @@
 //
 // Each law is written once, as a function of the deformation gradient F that
 // depends on F only through C = F^T F (objectivity, which the AD kernel uses),
-// templated on the number type; it must depend on F only through C = F^T F
-// (objectivity), which the AD kernel exploits, so that the same code yields the energy in
+// templated on the number type, so that the same code yields the energy in
 // double precision and, with Sacado numbers, its exact first and second
 // derivatives (the first Piola-Kirchhoff stress and the material tangent).
 #ifndef sarcomere_materials_passive_laws_h
