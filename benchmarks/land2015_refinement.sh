@@ -32,7 +32,6 @@ case $problem in
       "Q2/Q1 hex|Mesh/Type=box|Mesh/Subdivisions=10, 1, 1"
       "Q2/Q1 hex|Mesh/Type=box|Mesh/Subdivisions=20, 2, 2"
       "Q2/Q1 hex|Mesh/Type=box|Mesh/Subdivisions=40, 4, 4"
-      "Q2/Q1 hex|Mesh/Type=box|Mesh/Subdivisions=60, 6, 6"
       "P2/P1 tet|Mesh/Type=box tetrahedra|Mesh/Subdivisions=10, 1, 1"
       "P2/P1 tet|Mesh/Type=box tetrahedra|Mesh/Subdivisions=20, 2, 2"
       "P2/P1 tet|Mesh/Type=box tetrahedra|Mesh/Subdivisions=40, 4, 4"
