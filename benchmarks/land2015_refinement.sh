@@ -88,5 +88,5 @@ for run in "${runs[@]}"; do
     error=$(awk -v z="$z" -v r="${references[$i]}" -v e="$error" 'BEGIN {d = z - r; if (d < 0) d = -d; print (d > e ? d : e)}')
   done
   echo "$row \`$exe $scene$shown\` |"
-  [ -z "$csv" ] || echo "$problem,$label,$cells,$dofs,$wall,$newton,$error" >> "$csv"
+  [ -z "$csv" ] || echo "$problem,${label//,/},$cells,$dofs,$wall,$newton,$error" >> "$csv"
 done

@@ -20,7 +20,7 @@ while IFS= read -r label; do
   plot+="${plot:+, }'$work/$i.dat' using 1:2 with linespoints lw 2 pt 7 title '$label'"
 done < "$work/labels"
 gnuplot <<GNUPLOT
-set terminal png size 900,600
+set terminal png size 900,600 noenhanced
 set output '$png'
 set title '$title'
 set logscale xy
