@@ -192,19 +192,7 @@ namespace sarcomere
     cell_data_dof_handler.distribute_dofs(*cell_data_fe);
 
     zero_constraints.clear();
-    for (const auto &[id, mask] : scene.boundary_conditions.dirichlet)
-      {
-        std::vector<bool> component_mask(fe->n_components(), false);
-        for (unsigned int d = 0; d < 3; ++d)
-          component_mask[d] = mask[d];
-        VectorTools::interpolate_boundary_values(*mapping,
-                                                 dof_handler,
-                                                 id,
-                                                 Functions::ZeroFunction<3>(
-                                                   fe->n_components()),
-                                                 zero_constraints,
-                                                 ComponentMask(component_mask));
-      }
+    add_dirichlet_constraints(Functions::ZeroFunction<3>(fe->n_components()), zero_constraints);
     zero_constraints.close();
 
     DynamicSparsityPattern dsp(dof_handler.n_dofs());
@@ -472,16 +460,23 @@ namespace sarcomere
     dirichlet_displacement->set_time(t);
     const DirichletFunction u_D(*dirichlet_displacement, fe->n_components());
     AffineConstraints<double> constraints;
+    add_dirichlet_constraints(u_D, constraints);
+    constraints.close();
+    return constraints;
+  }
+
+  void
+  Solid::add_dirichlet_constraints(const Function<3> &values,
+                                   AffineConstraints<double> &constraints) const
+  {
     for (const auto &[id, mask] : scene.boundary_conditions.dirichlet)
       {
         std::vector<bool> component_mask(fe->n_components(), false);
         for (unsigned int d = 0; d < 3; ++d)
           component_mask[d] = mask[d];
         VectorTools::interpolate_boundary_values(
-          *mapping, dof_handler, id, u_D, constraints, ComponentMask(component_mask));
+          *mapping, dof_handler, id, values, constraints, ComponentMask(component_mask));
       }
-    constraints.close();
-    return constraints;
   }
 
   // Residual and tangent of one cell (doc/equations.md, eqs. 1.3 and 4.1):

@@ -143,6 +143,10 @@ namespace sarcomere
 
     void
     make_finite_element();
+    // Constraints of Boundary conditions/Dirichlet with the given values.
+    void
+    add_dirichlet_constraints(const Function<3> &values,
+                              AffineConstraints<double> &constraints) const;
     void
     setup_quadrature_point_data();
     void
