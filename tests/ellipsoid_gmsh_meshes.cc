@@ -14,29 +14,13 @@
 #include <map>
 #include <string>
 
+#include "ellipsoid_surface.h"
 #include "tests.h"
 
 using namespace sarcomere;
 
 namespace
 {
-  const TruncatedEllipsoid geometry;
-
-  // |g| / |grad g| for the ellipsoids g = 0, |z - base_z| for the base.
-  double
-  distance_from_surface(const Point<3> &x, const types::boundary_id id)
-  {
-    if (id == TruncatedEllipsoid::base_id)
-      return std::abs(x[2] - geometry.base_z);
-    const double t = id == TruncatedEllipsoid::endocardium_id ? 0. : 1.;
-    const double a = geometry.short_radius(t), c = geometry.long_radius(t);
-    const double g =
-      (x[0] * x[0] + x[1] * x[1]) / (a * a) + x[2] * x[2] / (c * c) - 1.;
-    const double gx = 2. * x[0] / (a * a), gy = 2. * x[1] / (a * a),
-                 gz = 2. * x[2] / (c * c);
-    return std::abs(g) / std::sqrt(gx * gx + gy * gy + gz * gz);
-  }
-
   struct Summary
   {
     std::map<types::material_id, unsigned int> n_cells;

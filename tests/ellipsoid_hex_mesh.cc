@@ -14,30 +14,13 @@
 #include <cmath>
 #include <map>
 
+#include "ellipsoid_surface.h"
 #include "tests.h"
 
 using namespace sarcomere;
 
 namespace
 {
-  const TruncatedEllipsoid geometry;
-
-  // Distance of x from the surface with boundary id `id`, to first order in
-  // the (round-off) residual: |g| / |grad g| for the ellipsoids g = 0.
-  double
-  distance_from_surface(const Point<3> &x, const types::boundary_id id)
-  {
-    if (id == TruncatedEllipsoid::base_id)
-      return std::abs(x[2] - geometry.base_z);
-    const double t = id == TruncatedEllipsoid::endocardium_id ? 0. : 1.;
-    const double a = geometry.short_radius(t), c = geometry.long_radius(t);
-    const double g =
-      (x[0] * x[0] + x[1] * x[1]) / (a * a) + x[2] * x[2] / (c * c) - 1.;
-    const double gx = 2. * x[0] / (a * a), gy = 2. * x[1] / (a * a),
-                 gz = 2. * x[2] / (c * c);
-    return std::abs(g) / std::sqrt(gx * gx + gy * gy + gz * gz);
-  }
-
   // Largest distance of the boundary vertices from their surfaces, per id.
   std::map<types::boundary_id, double>
   vertex_distances(const Triangulation<3> &tria)

@@ -176,18 +176,18 @@ namespace sarcomere
         fail("unsupported format version (2.2 and 4.x are read)");
       if (binary != 0)
         fail("binary files are not supported, write ASCII");
+      // Reads on to the line `marker`; false at the end of the file.
+      const auto skip_to = [&](const std::string &marker) {
+        while (std::getline(in, line))
+          if (Utilities::trim(line) == marker)
+            return true;
+        return false;
+      };
       for (const std::string section : {"$Nodes", "$Elements"})
         {
           in.clear();
           in.seekg(0);
-          bool found = false;
-          while (std::getline(in, line))
-            if (Utilities::trim(line) == section)
-              {
-                found = true;
-                break;
-              }
-          if (!found)
+          if (!skip_to(section))
             fail("it has no " + section + " section");
           std::getline(in, line);
           std::istringstream counts(line);
@@ -210,15 +210,8 @@ namespace sarcomere
             }
           if (numbers.size() != (version < 3 ? 1u : 4u))
             fail("the " + section + " header '" + Utilities::trim(line) + "' is malformed");
-          std::string end = "$End" + section.substr(1);
-          bool        closed = false;
-          while (std::getline(in, line))
-            if (Utilities::trim(line) == end)
-              {
-                closed = true;
-                break;
-              }
-          if (!closed)
+          const std::string end = "$End" + section.substr(1);
+          if (!skip_to(end))
             fail("the " + section + " section is not closed by " + end);
         }
     }
