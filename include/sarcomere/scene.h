@@ -14,6 +14,7 @@
 #include <sarcomere/mesh/mesh.h>
 #include <sarcomere/output/output_parameters.h>
 #include <sarcomere/solver/solver_parameters.h>
+#include <sarcomere/utilities/input.h>
 
 #include <memory>
 #include <string>
@@ -56,23 +57,6 @@ namespace sarcomere
     parse_parameters(ParameterHandler &prm);
   };
 
-  // `path` if absolute, else `directory`/`path`.
-  std::string
-  resolve_path(const std::string &directory, const std::string &path);
-
-  // A FunctionParser of `n_components` ';'-separated expressions in
-  // `variables` (e.g. "x,y,z" or "x,y,z,t", the last one being time). A
-  // syntax error or a wrong number of components names `entry`.
-  template <int dim>
-  std::unique_ptr<FunctionParser<dim>>
-  make_function_parser(const std::string &expression,
-                       const unsigned int n_components,
-                       const std::string &variables,
-                       const std::string &entry);
-
-  // The message of an exception without deal.II's file/line banner.
-  std::string
-  error_message(const std::exception &exc);
 } // namespace sarcomere
 
 #endif

@@ -2,7 +2,7 @@
 #include <deal.II/base/function_parser.h>
 
 #include <sarcomere/activation/activation.h>
-#include <sarcomere/scene.h>
+#include <sarcomere/utilities/input.h>
 
 #include <fstream>
 #include <sstream>
@@ -68,41 +68,6 @@ namespace sarcomere
     prm.leave_subsection();
     AssertThrow(heart_period > 0,
                 ExcMessage("Activation/Heart period must be > 0."));
-  }
-
-  std::vector<double>
-  read_numbers(const std::string &file, const std::string &entry)
-  {
-    std::ifstream in(file);
-    AssertThrow(in.good(),
-                ExcMessage("Cannot open " + file + " (" + entry + ")."));
-    std::vector<double> values;
-    std::string         line;
-    unsigned int        line_number = 0;
-    while (std::getline(in, line))
-      {
-        ++line_number;
-        line = line.substr(0, line.find('#'));
-        std::istringstream words(line);
-        std::string        word;
-        while (words >> word)
-          {
-            std::size_t used  = 0;
-            double      value = 0;
-            try
-              {
-                value = std::stod(word, &used);
-              }
-            catch (...)
-              {}
-            AssertThrow(used == word.size() && std::isfinite(value),
-                        ExcMessage("Line " + std::to_string(line_number) +
-                                   " of " + file + " (" + entry + "): '" +
-                                   word + "' is not a number."));
-            values.push_back(value);
-          }
-      }
-    return values;
   }
 
   std::vector<double>

@@ -1,5 +1,5 @@
 #include <sarcomere/active_laws/active_law_parameters.h>
-#include <sarcomere/scene.h>
+#include <sarcomere/utilities/input.h>
 
 namespace sarcomere
 {

@@ -2,7 +2,7 @@
 
 #include <sarcomere/activation/activation.h>
 #include <sarcomere/fibres/fibres.h>
-#include <sarcomere/scene.h>
+#include <sarcomere/utilities/input.h>
 
 #include <sstream>
 

@@ -4,7 +4,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <sarcomere/mesh/mesh.h>
-#include <sarcomere/scene.h>
+#include <sarcomere/utilities/input.h>
 
 #include <fstream>
 #include <sstream>

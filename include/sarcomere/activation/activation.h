@@ -41,10 +41,6 @@ namespace sarcomere
                const unsigned int      values_per_vertex,
                const std::string      &entry);
 
-  // The numbers of a text file ('#' starts a comment); an unreadable file or
-  // a token that is not a number is an error naming `entry`.
-  std::vector<double>
-  read_numbers(const std::string &file, const std::string &entry);
 } // namespace sarcomere
 
 #endif
