@@ -28,7 +28,7 @@ namespace
   time_assembly(const std::string &file, const std::string &tangent, const unsigned int repetitions)
   {
     Scene scene;
-    scene.read(file, {"Materials/Tangent=" + tangent});
+    scene.read(file, {"Materials/neo-Hooke/Tangent=" + tangent});
     Solid solid(scene);
     solid.setup();
     std::mt19937                           rng(1);

@@ -14,9 +14,9 @@ namespace sarcomere
   {
     MeshParameters::declare_parameters(prm);
     FiniteElementParameters::declare_parameters(prm);
-    MaterialParameters::declare_parameters(prm);
+    Material::declare_parameters(prm);
     FibreParameters::declare_parameters(prm);
-    ActiveLawParameters::declare_parameters(prm);
+    declare_active_law_parameters(prm);
     ActivationParameters::declare_parameters(prm);
     BoundaryConditionParameters::declare_parameters(prm);
     TimeParameters::declare_parameters(prm);
@@ -31,7 +31,7 @@ namespace sarcomere
     finite_element.parse_parameters(prm);
     materials.parse_parameters(prm);
     fibres.parse_parameters(prm, directory);
-    active_law.parse_parameters(prm);
+    active_law = create_active_law(prm, active_law_name);
     activation.parse_parameters(prm, directory);
     boundary_conditions.parse_parameters(prm);
     time.parse_parameters(prm);

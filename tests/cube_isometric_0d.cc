@@ -3,7 +3,7 @@
 // 0D BCS kernel driven by the same electrical command with e1D = 0; the
 // twitch rises to about n0 sigma0 and decays at about krs after
 // repolarisation.
-#include <sarcomere/active_laws/bcs_law.h>
+#include <sarcomere/active_laws/bcs_active_law.h>
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/solid.h>
 
@@ -23,8 +23,8 @@ main()
   Solid solid(scene);
   solid.setup();
 
-  const BCSParameters &p = scene.active_law.bcs;
-  const BCSLaw         law(p, scene.active_law.scheme);
+  const BCSLaw        &law = dynamic_cast<const BCSActiveLaw &>(*scene.active_law).kernel();
+  const BCSParameters &p   = law.get_parameters();
   BCSState             state;
   double               max_difference = 0, max_displacement = 0;
   unsigned int         max_newton     = 0;

@@ -80,7 +80,7 @@ int
 main()
 {
   LogInitializer log(2);
-  const std::string neo_hooke = "subsection Materials\n set Lame lambda = 3\nend\n";
+  const std::string neo_hooke = "subsection Materials\n subsection neo-Hooke\n  set Lame lambda = 3\n end\nend\n";
   const std::string guccione =
     "subsection Materials\n set Passive law = Guccione\n set Incompressibility = "
     "penalty\n set Bulk modulus = 20\nend\n";

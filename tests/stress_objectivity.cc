@@ -26,28 +26,35 @@ rotation(const double angle, Tensor<1, 3> axis)
   return R;
 }
 
-MaterialParameters
-parameters(const PassiveLaw law, const Incompressibility incompressibility)
+// A material from its .prm entries, as a scene would read it.
+Material
+material(const std::string &law, const std::string &incompressibility)
 {
-  MaterialParameters p;
-  p.law               = law;
-  p.incompressibility = incompressibility;
-  p.hand_coded_tangent = false;
-  p.shear_modulus     = 1.5;
-  p.lame_lambda       = 4;
-  p.bulk_modulus      = 30;
-  p.guccione_C        = 2;
-  p.guccione_bf       = 8;
-  p.guccione_bt       = 2;
-  p.guccione_bfs      = 4;
-  return p;
+  ParameterHandler prm;
+  Material::declare_parameters(prm);
+  prm.parse_input_from_string("subsection Materials\n set Passive law = " + law +
+                              "\n set Incompressibility = " + incompressibility +
+                              "\n set Bulk modulus = 30\n"
+                              " subsection neo-Hooke\n  set Shear modulus = 1.5\n"
+                              "  set Lame lambda = 4\n end\n"
+                              " subsection Guccione\n  set C = 2\n  set bf = 8\n"
+                              "  set bt = 2\n  set bfs = 4\n end\nend\n");
+  Material m;
+  m.parse_parameters(prm);
+  return m;
+}
+
+MaterialFrame
+frame(const Tensor<1, 3> &f)
+{
+  return {f, Tensor<1, 3>({-f[1], f[0], 0.}), Tensor<1, 3>({0., 0., 1.})};
 }
 
 StressResponse
-response(const MaterialParameters &p, const Tensor<2, 3> &F, const Tensor<1, 3> &f)
+response(const Material &p, const Tensor<2, 3> &F, const Tensor<1, 3> &f)
 {
   StressResponse r;
-  passive_response(p, F, 0.7, f, true, r);
+  passive_response(p, F, 0.7, frame(f), true, r);
   // A strain-dependent active stress sigma = 0.9 + 0.3 e1D.
   add_active_fibre_stress(F, f, 0.9 + 0.3 * fibre_strain(F, f), 0.3, true, r);
   return r;
@@ -70,11 +77,11 @@ main()
   Tensor<1, 3> fibre({0.6, 0.8, 0.0});
   const Tensor<2, 3> Q = rotation(0.7, Tensor<1, 3>({1., 2., 3.}));
 
-  const std::pair<std::string, MaterialParameters> laws[] = {
-    {"neo-Hooke", parameters(PassiveLaw::neo_hooke, Incompressibility::none)},
-    {"neo-Hooke + penalty", parameters(PassiveLaw::neo_hooke, Incompressibility::penalty)},
-    {"Guccione + penalty", parameters(PassiveLaw::guccione, Incompressibility::penalty)},
-    {"Guccione + pressure", parameters(PassiveLaw::guccione, Incompressibility::exact)}};
+  const std::pair<std::string, Material> laws[] = {
+    {"neo-Hooke", material("neo-Hooke", "none")},
+    {"neo-Hooke + penalty", material("neo-Hooke", "penalty")},
+    {"Guccione + penalty", material("Guccione", "penalty")},
+    {"Guccione + pressure", material("Guccione", "exact")}};
   for (const auto &[name, p] : laws)
     {
       const StressResponse r  = response(p, F, fibre);
@@ -115,10 +122,10 @@ main()
     }
 
   // AD against the hand-coded neo-Hooke stress and tangent.
-  MaterialParameters p = parameters(PassiveLaw::neo_hooke, Incompressibility::none);
-  StressResponse     ad, hand;
-  passive_response(p, F, 0, fibre, true, ad);
-  neo_hooke_response_hand_coded(p.shear_modulus, p.lame_lambda, F, true, hand);
+  const Material p = material("neo-Hooke", "none");
+  StressResponse ad, hand;
+  passive_response(p, F, 0, frame(fibre), true, ad);
+  neo_hooke_response_hand_coded(1.5, 4, F, true, hand);
   const double dP = (ad.P - hand.P).norm() / hand.P.norm();
   const double dA = (ad.A - hand.A).norm() / hand.A.norm();
   deallog << "neo-Hooke AD vs hand-coded: P " << dP << ", A " << dA
@@ -126,7 +133,7 @@ main()
 
   // The fibre stress at F = I with an active tension T is T.
   StressResponse rest;
-  passive_response(p, unit_symmetric_tensor<3>(), 0, fibre, false, rest);
+  passive_response(p, unit_symmetric_tensor<3>(), 0, frame(fibre), false, rest);
   add_active_fibre_stress(unit_symmetric_tensor<3>(), fibre, 2.5, 0, false, rest);
   deallog << "fibre Cauchy stress at F = I with tension 2.5: "
           << fibre_cauchy_stress(unit_symmetric_tensor<3>(), rest.P, fibre) << std::endl;

@@ -24,7 +24,7 @@ check(const std::string &name, const std::string &settings, const std::string &m
              mesh +
              "subsection Fibres\n set Direction = 1; 0.5*x; 0.2\nend\n"
              "subsection Active law\n set Type = prescribed tension\n"
-             " set Tension = 0.5 + 0.2*y\nend\n"
+             " subsection prescribed tension\n  set Tension = 0.5 + 0.2*y\n end\nend\n"
              "subsection Output\n set Print timing = false\nend\n" +
                settings);
   Scene scene;
@@ -72,7 +72,7 @@ main()
   LogInitializer log(2);
   const std::string neo_hooke =
     "subsection Materials\n set Passive law = neo-Hooke\n set Incompressibility = "
-    "none\n set Shear modulus = 1\n set Lame lambda = 5\nend\n";
+    "none\n subsection neo-Hooke\n  set Shear modulus = 1\n  set Lame lambda = 5\n end\nend\n";
   const std::string guccione_exact =
     "subsection Materials\n set Passive law = Guccione\n set Incompressibility = "
     "exact\nend\n";
@@ -84,7 +84,7 @@ main()
   check("neo-Hooke Q2 hexahedra", neo_hooke);
   check("neo-Hooke Q1 hexahedra, hand-coded tangent",
         neo_hooke + q1 +
-          "subsection Materials\n set Tangent = hand-coded\nend\n");
+          "subsection Materials\n subsection neo-Hooke\n  set Tangent = hand-coded\n end\nend\n");
   check("Guccione Q2/Q1 hexahedra", guccione_exact);
   check("Guccione Q1 hexahedra, penalty", guccione_penalty + q1);
   check("Guccione P2/P1 tetrahedra", guccione_exact + tets);

@@ -7,10 +7,10 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <sarcomere/activation/activation.h>
-#include <sarcomere/active_laws/active_law_parameters.h>
+#include <sarcomere/active_laws/active_law.h>
 #include <sarcomere/boundary_conditions/boundary_conditions.h>
 #include <sarcomere/fibres/fibres.h>
-#include <sarcomere/materials/passive_laws.h>
+#include <sarcomere/materials/material.h>
 #include <sarcomere/mesh/mesh.h>
 #include <sarcomere/output/output_parameters.h>
 #include <sarcomere/solver/solver_parameters.h>
@@ -28,9 +28,11 @@ namespace sarcomere
   {
     MeshParameters              mesh;
     FiniteElementParameters     finite_element;
-    MaterialParameters          materials;
+    Material                    materials;
     FibreParameters             fibres;
-    ActiveLawParameters         active_law;
+    std::string                 active_law_name;
+    // The law object; the solver sets its step (ActiveLaw::set_step).
+    std::unique_ptr<ActiveLaw>  active_law;
     ActivationParameters        activation;
     BoundaryConditionParameters boundary_conditions;
     TimeParameters              time;

@@ -5,36 +5,6 @@
 
 #include <type_traits>
 
-#include <Sacado_Fad_SFad.hpp>
-
-// deal.II's Tensor forms the type of a product with ProductType; for a
-// Sacado number times a double it must be the Sacado number itself, not one
-// of Sacado's expression templates. deal.II declares this for the DFad
-// numbers of Differentiation::AD only, so it is declared here for the
-// statically sized SFad numbers used below (and only in this file).
-namespace dealii
-{
-  namespace internal
-  {
-    template <typename T, int N>
-    struct ProductTypeImpl<Sacado::Fad::SFad<T, N>, double>
-    {
-      using type = Sacado::Fad::SFad<T, N>;
-    };
-
-    template <typename T, int N>
-    struct ProductTypeImpl<double, Sacado::Fad::SFad<T, N>>
-    {
-      using type = Sacado::Fad::SFad<T, N>;
-    };
-
-    template <typename T, int N>
-    struct ProductTypeImpl<Sacado::Fad::SFad<T, N>, Sacado::Fad::SFad<T, N>>
-    {
-      using type = Sacado::Fad::SFad<T, N>;
-    };
-  } // namespace internal
-} // namespace dealii
 
 namespace sarcomere
 {
@@ -47,14 +17,14 @@ namespace sarcomere
     // times slower here). Sacado's SFad numbers have a fixed number of
     // derivatives and live on the stack: no allocation, and nothing shared
     // between the WorkStream threads.
-    constexpr int n_components = 6;
+    constexpr int n_components = AD::n_variables;
     // Component a = (I, J), I <= J, in deal.II's unrolled SymmetricTensor
     // order.
     constexpr unsigned int row[n_components]    = {0, 1, 2, 0, 0, 1};
     constexpr unsigned int column[n_components] = {0, 1, 2, 1, 2, 2};
 
-    using FirstDerivatives  = Sacado::Fad::SFad<double, n_components>;
-    using SecondDerivatives = Sacado::Fad::SFad<FirstDerivatives, n_components>;
+    using AD::FirstDerivatives;
+    using AD::SecondDerivatives;
 
     double
     value(const FirstDerivatives &x)
@@ -150,20 +120,23 @@ namespace sarcomere
     // from the AD number J: dP/dp = F (2 dJ/dC) = J F^-T.
     template <typename ADNumber>
     void
-    differentiate_energy(const MaterialParameters &parameters,
-                         const Tensor<2, 3>       &F,
-                         const double              pressure,
-                         const Tensor<1, 3>       &fibre,
-                         StressResponse           &response)
+    differentiate_energy(const Material      &material,
+                         const Tensor<2, 3>  &F,
+                         const double         pressure,
+                         const MaterialFrame &frame,
+                         StressResponse      &response)
     {
       constexpr bool tangent = std::is_same_v<ADNumber, SecondDerivatives>;
       const bool     mixed =
-        parameters.incompressibility == Incompressibility::exact;
+        material.incompressibility == Incompressibility::exact;
 
       const Tensor<2, 3>           F_inv_T = transpose(invert(F));
       const Tensor<2, 3, ADNumber> F_ad =
         perturbed_deformation_gradient<ADNumber>(F, F_inv_T);
-      ADNumber psi        = passive_energy(parameters, F_ad, fibre);
+      ADNumber psi        = material.law->energy(F_ad, frame);
+      if (material.incompressibility == Incompressibility::penalty)
+        psi += volumetric_penalty_energy(ADNumber(determinant(F_ad)),
+                                         material.bulk_modulus);
       response.constraint = 0;
       if (mixed)
         {
@@ -212,51 +185,24 @@ namespace sarcomere
   } // namespace
 
   void
-  passive_response(const MaterialParameters &parameters,
-                   const Tensor<2, 3>       &F,
-                   const double              pressure,
-                   const Tensor<1, 3>       &fibre,
-                   const bool                tangent,
-                   StressResponse           &response)
+  passive_response(const Material      &material,
+                   const Tensor<2, 3>  &F,
+                   const double         pressure,
+                   const MaterialFrame &frame,
+                   const bool           tangent,
+                   StressResponse      &response)
   {
     AssertThrow(determinant(F) > 0,
                 ExcMessage("Inverted element: det F <= 0 at a quadrature "
                            "point."));
-    if (parameters.hand_coded_tangent)
-      neo_hooke_response_hand_coded(parameters.shear_modulus,
-                                    parameters.lame_lambda,
-                                    F,
-                                    tangent,
-                                    response);
+    if (material.law->has_closed_form())
+      material.law->closed_form_response(F, tangent, response);
     else if (tangent)
       differentiate_energy<SecondDerivatives>(
-        parameters, F, pressure, fibre, response);
+        material, F, pressure, frame, response);
     else
       differentiate_energy<FirstDerivatives>(
-        parameters, F, pressure, fibre, response);
-  }
-
-  void
-  neo_hooke_response_hand_coded(const double        mu,
-                                const double        lambda,
-                                const Tensor<2, 3> &F,
-                                const bool          tangent,
-                                StressResponse     &response)
-  {
-    const Tensor<2, 3> F_inv_T = transpose(invert(F));
-    const double       log_J   = std::log(determinant(F));
-    response.P          = mu * (F - F_inv_T) + lambda * log_J * F_inv_T;
-    response.constraint = 0;
-    if (!tangent)
-      return;
-    for (unsigned int i = 0; i < 3; ++i)
-      for (unsigned int I = 0; I < 3; ++I)
-        for (unsigned int k = 0; k < 3; ++k)
-          for (unsigned int K = 0; K < 3; ++K)
-            response.A[i][I][k][K] =
-              (i == k && I == K ? mu : 0.) +
-              (mu - lambda * log_J) * F_inv_T[i][K] * F_inv_T[k][I] +
-              lambda * F_inv_T[i][I] * F_inv_T[k][K];
+        material, F, pressure, frame, response);
   }
 
   void

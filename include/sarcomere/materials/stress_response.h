@@ -5,7 +5,7 @@
 
 #include <deal.II/base/tensor.h>
 
-#include <sarcomere/materials/passive_laws.h>
+#include <sarcomere/materials/material.h>
 
 namespace sarcomere
 {
@@ -27,15 +27,14 @@ namespace sarcomere
   // Passive (plus pressure) response. With `tangent` false only P and the
   // constraint are computed, with first-order AD. The energy is
   // differentiated with respect to C = F^T F (doc/performance.md), so it must
-  // depend on F only through C, i.e. be objective, as every law in
-  // passive_laws.h is.
+  // depend on F only through C, i.e. be objective.
   void
-  passive_response(const MaterialParameters &parameters,
-                   const Tensor<2, 3>       &F,
-                   const double              pressure,
-                   const Tensor<1, 3>       &fibre,
-                   const bool                tangent,
-                   StressResponse           &response);
+  passive_response(const Material      &material,
+                   const Tensor<2, 3>  &F,
+                   const double         pressure,
+                   const MaterialFrame &frame,
+                   const bool           tangent,
+                   StressResponse      &response);
 
   // Hand-coded stress and tangent of compressible neo-Hooke (eq. 2.1),
   // kept as the reference that tests and the AD-overhead benchmark use:

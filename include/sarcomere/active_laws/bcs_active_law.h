@@ -1,0 +1,67 @@
+// The Bestel-Clement-Sorine sarcomere law as an active law (`Active law/Type
+// = BCS`): the state (kc, tau_c, ec, e1D) at each quadrature point, advanced
+// by the implicit kernel BCSLaw (doc/bcs_time_discretisation.md).
+#ifndef sarcomere_active_laws_bcs_active_law_h
+#define sarcomere_active_laws_bcs_active_law_h
+
+#include <deal.II/base/function_parser.h>
+
+#include <sarcomere/active_laws/active_law.h>
+#include <sarcomere/active_laws/bcs_law.h>
+
+#include <memory>
+
+namespace sarcomere
+{
+  class BCSActiveLaw : public ActiveLaw
+  {
+  public:
+    static void
+    declare_parameters(ParameterHandler &prm);
+
+    void
+    parse_parameters(ParameterHandler &prm) override;
+
+    bool
+    uses_activation() const override
+    {
+      return true;
+    }
+
+    std::vector<std::string>
+    state_names() const override;
+
+    void
+    initialize(const ActivePoint   &point,
+               std::vector<double> &state) const override;
+
+    void
+    set_step(const double t_old, const double t_new) override;
+
+    ActiveStress
+    stress(const ActivePoint         &point,
+           const std::vector<double> &state,
+           const double               fibre_strain,
+           std::vector<double>       *trial) const override;
+
+    // The quadrature-point kernel.
+    const BCSLaw &
+    kernel() const
+    {
+      return *law;
+    }
+
+    // The state vector of the driver as the kernel's state, and back.
+    static BCSState
+    to_state(const std::vector<double> &state);
+    static void
+    from_state(const BCSState &bcs_state, std::vector<double> &state);
+
+  private:
+    std::unique_ptr<BCSLaw>            law;
+    std::unique_ptr<FunctionParser<3>> initial_condition; // kc; tau_c
+    double                             t_old = 0, t_new = 0;
+  };
+} // namespace sarcomere
+
+#endif

@@ -1,0 +1,87 @@
+// Read-only access to the state of the solver for postprocessors and
+// output: the scene, the discretisation, the solution, the quadrature-point
+// history and the last accepted time. Postprocessors never reach into the
+// driver.
+#ifndef sarcomere_postprocessing_solver_access_h
+#define sarcomere_postprocessing_solver_access_h
+
+#include <deal.II/lac/vector.h>
+
+#include <sarcomere/scene.h>
+#include <sarcomere/solver/discretisation.h>
+#include <sarcomere/solver/point_history.h>
+
+namespace sarcomere
+{
+  class SolverAccess
+  {
+  public:
+    SolverAccess(const Scene                  &scene,
+                 const Discretisation         &discretisation,
+                 const QuadraturePointHistory &point_history,
+                 const Vector<double>         &solution,
+                 const double                 &time)
+      : scene_(scene)
+      , discretisation_(discretisation)
+      , point_history_(point_history)
+      , solution_(solution)
+      , time_(time)
+    {}
+
+    const Scene &
+    scene() const
+    {
+      return scene_;
+    }
+    const Discretisation &
+    discretisation() const
+    {
+      return discretisation_;
+    }
+    const QuadraturePointHistory &
+    point_history() const
+    {
+      return point_history_;
+    }
+    const Vector<double> &
+    solution() const
+    {
+      return solution_;
+    }
+    // The last accepted time.
+    double
+    time() const
+    {
+      return time_;
+    }
+
+  private:
+    const Scene                  &scene_;
+    const Discretisation         &discretisation_;
+    const QuadraturePointHistory &point_history_;
+    const Vector<double>         &solution_;
+    const double                 &time_;
+  };
+
+  // A postprocessor adds columns to statistics.csv, evaluated on the last
+  // accepted state.
+  class Postprocessor
+  {
+  public:
+    explicit Postprocessor(const SolverAccess &access)
+      : access(access)
+    {}
+    virtual ~Postprocessor() = default;
+
+    virtual std::vector<std::string>
+    columns() const = 0;
+
+    virtual std::vector<double>
+    values() const = 0;
+
+  protected:
+    const SolverAccess &access;
+  };
+} // namespace sarcomere
+
+#endif

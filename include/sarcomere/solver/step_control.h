@@ -1,0 +1,49 @@
+// Time-step control: steps of Time/Time step that never cross a point of
+// the nominal grid k * Time step, halved when Newton fails and grown back
+// after successes.
+#ifndef sarcomere_solver_step_control_h
+#define sarcomere_solver_step_control_h
+
+#include <sarcomere/solver/solver_parameters.h>
+
+#include <string>
+
+namespace sarcomere
+{
+  class StepControl
+  {
+  public:
+    explicit StepControl(const TimeParameters &parameters);
+
+    // Whether t has reached the end time.
+    bool
+    finished(const double t) const;
+
+    // The end of the next step from the accepted time t.
+    double
+    next_time(const double t) const;
+
+    // The step to t_new converged: grow the step back towards its nominal
+    // size.
+    void
+    accept();
+
+    // The step to t_new failed: halve the step, or throw with `reason` once
+    // Time/Maximum step cuts halvings in a row have failed.
+    void
+    reject(const double t_new, const std::string &reason);
+
+    double
+    step_size() const
+    {
+      return dt;
+    }
+
+  private:
+    const TimeParameters &parameters;
+    double                dt;
+    unsigned int          cuts = 0;
+  };
+} // namespace sarcomere
+
+#endif

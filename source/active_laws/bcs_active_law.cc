@@ -1,0 +1,164 @@
+#include <sarcomere/active_laws/bcs_active_law.h>
+#include <sarcomere/utilities/input.h>
+
+namespace sarcomere
+{
+  namespace
+  {
+    const NamedChoice<BCSTimeScheme> scheme_choice(
+      {{"backward Euler", BCSTimeScheme::backward_euler},
+       {"midpoint", BCSTimeScheme::midpoint}});
+  } // namespace
+
+  void
+  BCSActiveLaw::declare_parameters(ParameterHandler &prm)
+  {
+    // Ranges are checked by BCSParameters::check() with messages that name
+    // the entry; the patterns only demand numbers.
+    const double max = Patterns::Double::max_double_value;
+    prm.declare_entry("sigma0", "1.25e5", Patterns::Double(-max, max),
+                      "Maximal active tension sigma0 [Pa].");
+    prm.declare_entry("k0", "1e5", Patterns::Double(-max, max),
+                      "Maximal active stiffness k0 [Pa].");
+    prm.declare_entry("katp", "35", Patterns::Double(-max, max),
+                      "Contraction (ATP binding) rate katp [1/s], > 0.");
+    prm.declare_entry("krs", "20", Patterns::Double(-max, max),
+                      "Relaxation rate krs [1/s], > 0.");
+    prm.declare_entry("alpha", "1.5", Patterns::Double(-max, max),
+                      "Cross-bridge destruction by fast length changes "
+                      "alpha [-], >= 0.");
+    prm.declare_entry("n0", "1", Patterns::Double(-max, max),
+                      "Fraction of recruitable cross-bridges n0 [-], in "
+                      "[0, 1].");
+    prm.declare_entry("Es", "3e6", Patterns::Double(-max, max),
+                      "Modulus of the series elastic element Es [Pa], > 0.");
+    prm.declare_entry("mu", "70", Patterns::Double(-max, max),
+                      "Viscosity of the contractile branch mu [Pa s], > 0.");
+    prm.declare_entry("Series element",
+                      "true",
+                      Patterns::Bool(),
+                      "false: rigid series element, ec = e1D and "
+                      "sigma1D = tau_c + mu de1D/dt (no local solve).");
+    prm.declare_entry("Time scheme",
+                      "midpoint",
+                      Patterns::Selection(scheme_choice.pattern()),
+                      "Implicit integration of the sarcomere ODEs "
+                      "(doc/bcs_time_discretisation.md).");
+    prm.declare_entry("Initial condition",
+                      "0; 0",
+                      Patterns::Anything(),
+                      "The seed's ini_cond_v: kc [Pa]; tau_c [Pa] at t = "
+                      "0, as expressions of x, y, z.");
+  }
+
+  void
+  BCSActiveLaw::parse_parameters(ParameterHandler &prm)
+  {
+    BCSParameters p;
+    p.sigma0         = prm.get_double("sigma0");
+    p.k0             = prm.get_double("k0");
+    p.katp           = prm.get_double("katp");
+    p.krs            = prm.get_double("krs");
+    p.alpha          = prm.get_double("alpha");
+    p.n0             = prm.get_double("n0");
+    p.Es             = prm.get_double("Es");
+    p.mu             = prm.get_double("mu");
+    p.series_element = prm.get_bool("Series element");
+    const BCSTimeScheme scheme =
+      scheme_choice(prm.get("Time scheme"), "Time scheme");
+    try
+      {
+        p.check();
+      }
+    catch (const std::exception &exc)
+      {
+        std::string message = error_message(exc);
+        if (message.rfind("BCS law: ", 0) == 0)
+          message = message.substr(9);
+        AssertThrow(false, ExcMessage(message));
+      }
+    law               = std::make_unique<BCSLaw>(p, scheme);
+    initial_condition = make_function_parser<3>(prm.get("Initial condition"),
+                                                2,
+                                                "x,y,z",
+                                                "Initial condition");
+  }
+
+  std::vector<std::string>
+  BCSActiveLaw::state_names() const
+  {
+    return {"active_stiffness",
+            "active_tension",
+            "contractile_strain",
+            "committed_fibre_strain"};
+  }
+
+  BCSState
+  BCSActiveLaw::to_state(const std::vector<double> &state)
+  {
+    return BCSState{state[0], state[1], state[2], state[3]};
+  }
+
+  void
+  BCSActiveLaw::from_state(const BCSState &s, std::vector<double> &state)
+  {
+    state = {s.stiffness, s.tension, s.contractile_strain, s.fibre_strain};
+  }
+
+  void
+  BCSActiveLaw::initialize(const ActivePoint   &point,
+                           std::vector<double> &state) const
+  {
+    BCSState s;
+    s.stiffness = initial_condition->value(point.position, 0);
+    s.tension   = initial_condition->value(point.position, 1);
+    AssertThrow(s.stiffness >= 0,
+                ExcMessage("Active law/BCS/Initial condition: the active "
+                           "stiffness kc must be >= 0."));
+    // At rest in the reference configuration e1D = ec = 0.
+    from_state(s, state);
+  }
+
+  void
+  BCSActiveLaw::set_step(const double t_old_, const double t_new_)
+  {
+    t_old = t_old_;
+    t_new = t_new_;
+  }
+
+  ActiveStress
+  BCSActiveLaw::stress(const ActivePoint         &point,
+                       const std::vector<double> &state,
+                       const double               fibre_strain,
+                       std::vector<double>       *trial) const
+  {
+    const BCSState old = to_state(state);
+    // Before its first depolarisation a point with kc = tau_c = 0 carries
+    // no active stress, and its Maxwell branch is taken as relaxed.
+    if (t_new <= point.depolarization_time && old.stiffness == 0 &&
+        old.tension == 0)
+      {
+        if (trial)
+          from_state(BCSState{0., 0., fibre_strain, fibre_strain}, *trial);
+        return {0., 0.};
+      }
+    const BCSParameters    &p       = law->get_parameters();
+    const ElectricalCommand command = electrical_command(t_old,
+                                                         t_new,
+                                                         point.depolarization_time,
+                                                         point.action_potential_duration,
+                                                         point.heart_period,
+                                                         p.katp,
+                                                         p.krs);
+    const BCSResponse response =
+      law->update(old, fibre_strain, command, t_new - t_old);
+    if (trial)
+      from_state(response.state, *trial);
+    return {response.stress, response.dstress_dstrain};
+  }
+} // namespace sarcomere
+
+SARCOMERE_REGISTER_ACTIVE_LAW(sarcomere::BCSActiveLaw,
+                              "BCS",
+                              "the Bestel-Clement-Sorine sarcomere law, "
+                              "driven by the Activation subsection.")

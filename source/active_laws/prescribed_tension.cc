@@ -1,0 +1,58 @@
+// A prescribed active tension sigma1D = Ta(x, t), dsigma1D/de1D = 0
+// (eq. 3.1; Land et al. 2015, Problem 3).
+#include <deal.II/base/function_parser.h>
+
+#include <sarcomere/active_laws/active_law.h>
+#include <sarcomere/utilities/input.h>
+
+namespace sarcomere
+{
+  namespace
+  {
+    class PrescribedTension : public ActiveLaw
+    {
+    public:
+      static void
+      declare_parameters(ParameterHandler &prm)
+      {
+        prm.declare_entry("Tension",
+                          "0",
+                          Patterns::Anything(),
+                          "Ta(x, y, z, t) [stress unit].");
+      }
+
+      void
+      parse_parameters(ParameterHandler &prm) override
+      {
+        tension = make_function_parser<3>(prm.get("Tension"),
+                                          1,
+                                          "x,y,z,t",
+                                          "Tension");
+      }
+
+      // The parser's time is set here, once per step, and never during the
+      // parallel assembly.
+      void
+      set_step(const double, const double t_new) override
+      {
+        tension->set_time(t_new);
+      }
+
+      ActiveStress
+      stress(const ActivePoint &point,
+             const std::vector<double> &,
+             const double,
+             std::vector<double> *) const override
+      {
+        return {tension->value(point.position), 0.};
+      }
+
+    private:
+      std::unique_ptr<FunctionParser<3>> tension;
+    };
+  } // namespace
+} // namespace sarcomere
+
+SARCOMERE_REGISTER_ACTIVE_LAW(sarcomere::PrescribedTension,
+                              "prescribed tension",
+                              "sigma1D = Ta(x, y, z, t).")

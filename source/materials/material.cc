@@ -1,0 +1,81 @@
+#include <sarcomere/materials/material.h>
+#include <sarcomere/utilities/input.h>
+
+namespace sarcomere
+{
+  namespace
+  {
+    const NamedChoice<Incompressibility> incompressibility_choice(
+      {{"none", Incompressibility::none},
+       {"penalty", Incompressibility::penalty},
+       {"exact", Incompressibility::exact}});
+  } // namespace
+
+  void
+  Material::declare_parameters(ParameterHandler &prm)
+  {
+    const auto &laws = PluginRegistry<PassiveLaw>::instance();
+    prm.enter_subsection("Materials");
+    {
+      prm.declare_entry("Passive law",
+                        "neo-Hooke",
+                        Patterns::Selection(laws.pattern("neo-Hooke")),
+                        "Passive strain energy; its parameters are in the "
+                        "subsection of the same name." +
+                          laws.descriptions());
+      prm.declare_entry("Incompressibility",
+                        "none",
+                        Patterns::Selection(incompressibility_choice.pattern()),
+                        "none: the passive law alone (compressible laws "
+                        "only); penalty: add U(J) = kappa/4 (J^2 - 1 - 2 ln "
+                        "J); exact: J = 1 by a pressure field (Taylor-Hood, "
+                        "needs polynomial degree >= 2).");
+      prm.declare_entry("Bulk modulus",
+                        "1000",
+                        Patterns::Double(0., Patterns::Double::max_double_value),
+                        "Penalty kappa of U(J) [stress unit]; used with "
+                        "Incompressibility = penalty.");
+      laws.declare_parameters(prm);
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  Material::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Materials");
+    law_name          = prm.get("Passive law");
+    incompressibility = incompressibility_choice(prm.get("Incompressibility"),
+                                                 "Materials/Incompressibility");
+    bulk_modulus      = prm.get_double("Bulk modulus");
+    try
+      {
+        law = PluginRegistry<PassiveLaw>::instance().create(law_name, prm);
+      }
+    catch (const std::exception &exc)
+      {
+        prm.leave_subsection();
+        AssertThrow(false,
+                    ExcMessage("Materials/" + law_name + ": " +
+                               error_message(exc)));
+      }
+    prm.leave_subsection();
+
+    AssertThrow(law->is_compressible() ||
+                  incompressibility != Incompressibility::none,
+                ExcMessage("Materials/Incompressibility = none is not "
+                           "allowed with the " +
+                           law_name +
+                           " law, which has no volumetric stiffness: "
+                           "choose penalty or exact."));
+    AssertThrow(!law->has_closed_form() ||
+                  incompressibility == Incompressibility::none,
+                ExcMessage("Materials/" + law_name +
+                           "/Tangent = hand-coded needs Materials/"
+                           "Incompressibility = none."));
+    AssertThrow(incompressibility != Incompressibility::penalty ||
+                  bulk_modulus > 0,
+                ExcMessage("Materials/Bulk modulus must be > 0 with "
+                           "Incompressibility = penalty."));
+  }
+} // namespace sarcomere

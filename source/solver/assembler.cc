@@ -1,0 +1,313 @@
+#include <deal.II/base/work_stream.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <sarcomere/materials/stress_response.h>
+#include <sarcomere/solver/assembler.h>
+
+namespace sarcomere
+{
+  // Per-thread shape data and work arrays, allocated once per thread.
+  struct Assembler::ScratchData
+  {
+    ScratchData(const Mapping<3>       &mapping,
+                const FiniteElement<3> &fe,
+                const Quadrature<3>    &quadrature,
+                const Quadrature<2>    &face_quadrature)
+      : fe_values(mapping,
+                  fe,
+                  quadrature,
+                  update_values | update_gradients | update_JxW_values |
+                    update_quadrature_points)
+      , fe_face_values(mapping,
+                       fe,
+                       face_quadrature,
+                       update_values | update_gradients |
+                         update_normal_vectors | update_JxW_values |
+                         update_quadrature_points)
+      , displacement_gradients(quadrature.size())
+      , pressure_values(quadrature.size(), 0.)
+      , face_displacement_gradients(face_quadrature.size())
+      , A_grad(fe.n_dofs_per_cell())
+      , component(fe.n_dofs_per_cell())
+    {
+      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+        component[i] = fe.system_to_component_index(i).first;
+    }
+    ScratchData(const ScratchData &other)
+      : ScratchData(other.fe_values.get_mapping(),
+                    other.fe_values.get_fe(),
+                    other.fe_values.get_quadrature(),
+                    other.fe_face_values.get_quadrature())
+    {}
+
+    FEValues<3>               fe_values;
+    FEFaceValues<3>           fe_face_values;
+    std::vector<Tensor<2, 3>> displacement_gradients;
+    std::vector<double>       pressure_values;
+    std::vector<Tensor<2, 3>> face_displacement_gradients;
+    std::vector<Tensor<2, 3>> A_grad;    // g_i . A[c_i] JxW
+    std::vector<unsigned int> component; // of each shape function
+    StressResponse            response;
+  };
+
+  struct Assembler::CopyData
+  {
+    std::string                          failure; // empty if the cell succeeded
+    FullMatrix<double>                   cell_matrix;
+    Vector<double>                       cell_residual;
+    std::vector<types::global_dof_index> dof_indices;
+  };
+
+  Assembler::Assembler(const Scene            &scene,
+                       const Discretisation   &discretisation,
+                       QuadraturePointHistory &point_history,
+                       TimerOutput            &timer)
+    : scene(scene)
+    , discretisation(discretisation)
+    , point_history(point_history)
+    , active_law(*scene.active_law)
+    , timer(timer)
+    , pressure(make_function_parser<3>(scene.boundary_conditions.pressure,
+                                       1,
+                                       "x,y,z,t",
+                                       "Boundary conditions/Pressure"))
+  {}
+
+  void
+  Assembler::set_step(const double t_old, const double t_new)
+  {
+    pressure->set_time(t_new);
+    active_law.set_step(t_old, t_new);
+  }
+
+  // Residual and tangent of one cell (eqs. 1.3 and 4.1):
+  //   R_i = int P : grad N_i dV [+ int (J - 1) N^p_i dV]
+  //         + int p cof(F) N . N_i dA,
+  // with the derivative of P from the quadrature-point kernels.
+  void
+  Assembler::local_assemble(
+    const typename DoFHandler<3>::active_cell_iterator &cell,
+    ScratchData                                         &scratch,
+    CopyData                                            &copy,
+    const Vector<double>                                &u,
+    const bool                                           tangent) const
+  {
+    const FiniteElement<3> &fe            = *discretisation.fe;
+    const unsigned int      dofs_per_cell = fe.n_dofs_per_cell();
+    const bool              mixed         = discretisation.mixed();
+    const auto             &component     = scratch.component;
+    copy.cell_residual.reinit(dofs_per_cell);
+    if (tangent)
+      copy.cell_matrix.reinit(dofs_per_cell, dofs_per_cell);
+    copy.dof_indices.resize(dofs_per_cell);
+    cell->get_dof_indices(copy.dof_indices);
+
+    const FEValuesExtractors::Vector displacement(0);
+    const FEValuesExtractors::Scalar pressure_field(3);
+
+    FEValues<3> &fe_values = scratch.fe_values;
+    fe_values.reinit(cell);
+    fe_values[displacement].get_function_gradients(u, scratch.displacement_gradients);
+    if (mixed)
+      fe_values[pressure_field].get_function_values(u, scratch.pressure_values);
+
+    PointHistory *const *points   = point_history.cell_points(cell);
+    StressResponse      &response = scratch.response;
+    auto                &A_grad   = scratch.A_grad;
+    for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+      {
+        const PointHistory &point = *points[q];
+        const Tensor<2, 3>  F =
+          unit_symmetric_tensor<3>() + scratch.displacement_gradients[q];
+        const Tensor<1, 3> &fibre = point.frame.fibre;
+        passive_response(scene.materials,
+                         F,
+                         scratch.pressure_values[q],
+                         point.frame,
+                         tangent,
+                         response);
+        const ActiveStress active =
+          active_law.stress(point.active, point.state, fibre_strain(F, fibre), nullptr);
+        add_active_fibre_stress(
+          F, fibre, active.stress, active.dstress_dstrain, tangent, response);
+
+        const double JxW = fe_values.JxW(q);
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          {
+            const unsigned int c_i = component[i];
+            if (c_i < 3)
+              copy.cell_residual(i) +=
+                (response.P[c_i] * fe_values.shape_grad(i, q)) * JxW;
+            else
+              copy.cell_residual(i) +=
+                response.constraint * fe_values.shape_value(i, q) * JxW;
+          }
+        if (!tangent)
+          continue;
+
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          {
+            const unsigned int c_i = component[i];
+            if (c_i < 3)
+              {
+                const Tensor<1, 3> g_i = fe_values.shape_grad(i, q);
+                for (unsigned int k = 0; k < 3; ++k)
+                  for (unsigned int L = 0; L < 3; ++L)
+                    {
+                      double sum = 0;
+                      for (unsigned int J = 0; J < 3; ++J)
+                        sum += g_i[J] * response.A[c_i][J][k][L];
+                      A_grad[i][k][L] = sum * JxW;
+                    }
+              }
+          }
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          {
+            const unsigned int c_i = component[i];
+            for (unsigned int j = 0; j < dofs_per_cell; ++j)
+              {
+                const unsigned int c_j = component[j];
+                if (c_i < 3 && c_j < 3)
+                  copy.cell_matrix(i, j) += A_grad[i][c_j] * fe_values.shape_grad(j, q);
+                else if (c_i < 3)
+                  copy.cell_matrix(i, j) +=
+                    (response.dP_dp[c_i] * fe_values.shape_grad(i, q)) *
+                    fe_values.shape_value(j, q) * JxW;
+                else if (c_j < 3)
+                  copy.cell_matrix(i, j) +=
+                    (response.dP_dp[c_j] * fe_values.shape_grad(j, q)) *
+                    fe_values.shape_value(i, q) * JxW;
+              }
+          }
+      }
+
+    // Follower pressure on the faces that carry it.
+    const auto &pressure_ids = scene.boundary_conditions.pressure_ids;
+    if (pressure_ids.empty() || !cell->at_boundary())
+      return;
+    for (const unsigned int f : cell->face_indices())
+      {
+        if (!cell->face(f)->at_boundary() ||
+            pressure_ids.count(cell->face(f)->boundary_id()) == 0)
+          continue;
+        FEFaceValues<3> &fe_face_values = scratch.fe_face_values;
+        fe_face_values.reinit(cell, f);
+        fe_face_values[displacement].get_function_gradients(
+          u, scratch.face_displacement_gradients);
+        for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
+          {
+            const Tensor<2, 3> F =
+              unit_symmetric_tensor<3>() + scratch.face_displacement_gradients[q];
+            const FollowerPressureResponse load =
+              follower_pressure(pressure->value(fe_face_values.quadrature_point(q)),
+                                F,
+                                fe_face_values.normal_vector(q),
+                                tangent);
+            const double JxW = fe_face_values.JxW(q);
+            for (unsigned int i = 0; i < dofs_per_cell; ++i)
+              {
+                const unsigned int c_i = component[i];
+                if (c_i >= 3)
+                  continue;
+                const double N_i = fe_face_values.shape_value(i, q) * JxW;
+                copy.cell_residual(i) += load.traction[c_i] * N_i;
+                if (tangent)
+                  for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                    if (component[j] < 3)
+                      copy.cell_matrix(i, j) +=
+                        (load.dtraction_dF[c_i][component[j]] *
+                         fe_face_values.shape_grad(j, q)) *
+                        N_i;
+              }
+          }
+      }
+  }
+
+  void
+  Assembler::assemble(const Vector<double>            &u,
+                      Vector<double>                  *residual,
+                      SparseMatrix<double>            *matrix,
+                      const AffineConstraints<double> &constraints)
+  {
+    TimerOutput::Scope timer_section(timer,
+                                     matrix ? "Assemble Jacobian" :
+                                              "Assemble residual");
+    Vector<double>  local_residual;
+    Vector<double> &rhs = residual ? *residual : local_residual;
+    rhs.reinit(discretisation.dof_handler.n_dofs());
+    if (matrix)
+      *matrix = 0;
+    force_scale_ = 0;
+
+    const bool  tangent = matrix != nullptr;
+    std::string failure;
+    WorkStream::run(
+      discretisation.dof_handler.begin_active(),
+      discretisation.dof_handler.end(),
+      [&](const typename DoFHandler<3>::active_cell_iterator &cell,
+          ScratchData                                         &scratch,
+          CopyData                                            &copy) {
+        // Exceptions do not leave WorkStream's worker threads: a failing
+        // cell is reported through its copy data and rethrown below.
+        copy.failure.clear();
+        try
+          {
+            local_assemble(cell, scratch, copy, u, tangent);
+          }
+        catch (const std::exception &exc)
+          {
+            copy.failure = error_message(exc);
+          }
+      },
+      [&](const CopyData &copy) {
+        if (!copy.failure.empty())
+          {
+            failure = copy.failure;
+            return;
+          }
+        for (const double r : copy.cell_residual)
+          force_scale_ = std::max(force_scale_, std::abs(r));
+        if (tangent)
+          constraints.distribute_local_to_global(
+            copy.cell_matrix, copy.cell_residual, copy.dof_indices, *matrix, rhs);
+        else
+          constraints.distribute_local_to_global(copy.cell_residual,
+                                                 copy.dof_indices,
+                                                 rhs);
+      },
+      ScratchData(*discretisation.mapping,
+                  *discretisation.fe,
+                  discretisation.quadrature,
+                  discretisation.face_quadrature),
+      CopyData());
+    AssertThrow(failure.empty(), ExcMessage(failure));
+  }
+
+  void
+  Assembler::commit(const Vector<double> &u)
+  {
+    FEValues<3> fe_values(*discretisation.mapping,
+                          *discretisation.fe,
+                          discretisation.quadrature,
+                          update_gradients);
+    std::vector<Tensor<2, 3>> grad_u(discretisation.quadrature.size());
+    std::vector<double>       trial;
+    for (const auto &cell : discretisation.dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(u, grad_u);
+        PointHistory *const *points = point_history.cell_points(cell);
+        for (unsigned int q = 0; q < grad_u.size(); ++q)
+          {
+            PointHistory      &point = *points[q];
+            const Tensor<2, 3> F     = unit_symmetric_tensor<3>() + grad_u[q];
+            trial                    = point.state;
+            point.active_stress =
+              active_law
+                .stress(point.active, point.state, fibre_strain(F, point.frame.fibre), &trial)
+                .stress;
+            point.state.swap(trial);
+          }
+      }
+  }
+} // namespace sarcomere

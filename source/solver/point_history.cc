@@ -1,0 +1,103 @@
+#include <deal.II/fe/fe_values.h>
+
+#include <sarcomere/activation/activation.h>
+#include <sarcomere/active_laws/electrical_command.h>
+#include <sarcomere/fibres/fibres.h>
+#include <sarcomere/solver/point_history.h>
+
+#include <array>
+
+namespace sarcomere
+{
+  namespace
+  {
+    // Sheet and normal completing the unit fibre f to an orthonormal frame:
+    // s0 is the coordinate axis least aligned with f, orthogonalised.
+    MaterialFrame
+    frame_from_fibre(const Tensor<1, 3> &f)
+    {
+      unsigned int axis = 0;
+      for (unsigned int d = 1; d < 3; ++d)
+        if (std::abs(f[d]) < std::abs(f[axis]))
+          axis = d;
+      Tensor<1, 3> s;
+      s[axis] = 1;
+      s -= (s * f) * f;
+      s /= s.norm();
+      return {f, s, cross_product_3d(f, s)};
+    }
+  } // namespace
+
+  void
+  QuadraturePointHistory::setup(const Scene          &scene,
+                                const Discretisation &discretisation)
+  {
+    const auto &triangulation = discretisation.triangulation;
+    const auto &quadrature    = discretisation.quadrature;
+    const auto &law           = *scene.active_law;
+
+    const FibreField fibres(scene.fibres, triangulation, scene.mesh.ellipsoid);
+    FEValues<3>      linear_values(*discretisation.mapping,
+                              *discretisation.linear_fe,
+                              quadrature,
+                              update_values | update_quadrature_points);
+
+    const auto &a = scene.activation;
+    std::vector<double> Td, APD;
+    if (law.uses_activation())
+      {
+        Td  = vertex_field(triangulation, a.depolarization_time,
+                          a.depolarization_time_file, 1,
+                          "Activation/Depolarization time");
+        APD = vertex_field(triangulation, a.action_potential_duration,
+                           a.action_potential_duration_file, 1,
+                           "Activation/Action potential duration");
+      }
+
+    storage.initialize(triangulation.begin_active(),
+                       triangulation.end(),
+                       quadrature.size());
+    n_points_per_cell = quadrature.size();
+    points.assign(triangulation.n_active_cells() * n_points_per_cell, nullptr);
+    std::vector<Tensor<1, 3>> cell_fibres;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      {
+        linear_values.reinit(cell);
+        fibres.at_quadrature_points(cell, linear_values, cell_fibres);
+        const auto cell_data = storage.get_data(cell);
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            PointHistory &point   = *cell_data[q];
+            this->points[cell->active_cell_index() * n_points_per_cell + q] =
+              cell_data[q].get();
+            point.frame           = frame_from_fibre(cell_fibres[q]);
+            point.active.position = linear_values.quadrature_point(q);
+            if (law.uses_activation())
+              {
+                std::array<double, 2> value = {{0, 0}}; // Td, APD
+                for (const unsigned int v : cell->vertex_indices())
+                  {
+                    const double w = a.cell_centre ? 1.0 / cell->n_vertices() :
+                                                     linear_values.shape_value(v, q);
+                    value[0] += w * Td[cell->vertex_index(v)];
+                    value[1] += w * APD[cell->vertex_index(v)];
+                  }
+                try
+                  {
+                    check_activation(value[0], value[1], a.heart_period);
+                  }
+                catch (const std::exception &exc)
+                  {
+                    AssertThrow(false, ExcMessage("Activation: " + error_message(exc)));
+                  }
+                point.active.depolarization_time       = value[0];
+                point.active.action_potential_duration = value[1];
+                point.active.heart_period              = a.heart_period;
+              }
+            point.state.resize(law.state_names().size());
+            law.initialize(point.active, point.state);
+            point.active_stress = 0;
+          }
+      }
+  }
+} // namespace sarcomere
