@@ -20,6 +20,14 @@ main()
   scene.read(std::string(SARCOMERE_SOURCE_DIR) + "/prm/land2015_problem1.prm",
              {"Mesh/Subdivisions=10, 1, 1",
               "Output/Print timing=false"});
+  // The strategy in effect after parsing (deal.II 9.4 re-sets it from the
+  // KINSOL entries): plain Newton, the measured faster choice.
+  deallog << "KINSOL strategy: "
+          << (scene.nonlinear_solver.kinsol.strategy ==
+                  SUNDIALS::KINSOL<Vector<double>>::AdditionalData::newton ?
+                "newton" :
+                "NOT newton")
+          << std::endl;
   Solid solid(scene);
   solid.setup();
   for (const double t : {0.2, 0.4, 0.6, 0.8, 1.0})

@@ -237,7 +237,6 @@ namespace sarcomere
     rhs.reinit(discretisation.dof_handler.n_dofs());
     if (matrix)
       *matrix = 0;
-    force_scale_ = 0;
 
     const bool  tangent = matrix != nullptr;
     std::string failure;
@@ -265,8 +264,6 @@ namespace sarcomere
             failure = copy.failure;
             return;
           }
-        for (const double r : copy.cell_residual)
-          force_scale_ = std::max(force_scale_, std::abs(r));
         if (tangent)
           constraints.distribute_local_to_global(
             copy.cell_matrix, copy.cell_residual, copy.dof_indices, *matrix, rhs);

@@ -17,10 +17,32 @@ namespace sarcomere
     , timer(timer)
   {}
 
+  // The force scale of the problem: the largest diagonal entry of the
+  // Jacobian in the reference configuration (a stiffness times a length)
+  // times the largest cell diameter, i.e. about the nodal force of a unit
+  // strain of the stiffest cell. It is fixed for the run: residuals below
+  // 1e3 machine epsilons of it are round-off in any state, whereas a scale
+  // taken from the current state (e.g. a decaying active stress) falls
+  // below the round-off floor of the residual late in a twitch.
   void
   NonlinearSolver::setup()
   {
     matrix.reinit(discretisation.sparsity_pattern);
+    assembler.assemble(Vector<double>(discretisation.dof_handler.n_dofs()),
+                       nullptr,
+                       &matrix,
+                       discretisation.zero_constraints);
+    double stiffness = 0;
+    for (unsigned int i = 0; i < matrix.m(); ++i)
+      if (!discretisation.zero_constraints.is_constrained(i))
+        stiffness = std::max(stiffness, std::abs(matrix.diag_element(i)));
+    double diameter = 0;
+    for (const auto &cell : discretisation.triangulation.active_cell_iterators())
+      diameter = std::max(diameter, cell->diameter());
+    force_scale = stiffness * diameter;
+    AssertThrow(std::isfinite(force_scale) && force_scale > 0,
+                ExcMessage("The Jacobian in the reference configuration has no "
+                           "positive diagonal: check the material parameters."));
   }
 
   // Predictor for a change of the Dirichlet values g (eq. 4.3): one
@@ -70,13 +92,11 @@ namespace sarcomere
         return report;
       }
     const double initial_residual = residual.linfty_norm();
-    // Below 1e3 machine epsilons of the largest cell contribution (the force
-    // scale of the problem) a residual is round-off.
+    // Below 1e3 machine epsilons of the force scale a residual is round-off.
     const double tolerance =
       std::max({scene.nonlinear_solver.kinsol.function_tolerance,
                 scene.nonlinear_solver.relative_tolerance * initial_residual,
-                1e3 * std::numeric_limits<double>::epsilon() *
-                  assembler.force_scale()});
+                round_off_floor()});
     report.residuals.push_back(initial_residual);
     if (initial_residual <= tolerance)
       {

@@ -22,9 +22,10 @@ namespace sarcomere
   Solid::setup()
   {
     discretisation.setup();
-    nonlinear_solver.setup();
     solution.reinit(discretisation.dof_handler.n_dofs());
     point_history.setup(scene, discretisation);
+    assembler.set_step(0., scene.time.time_step);
+    nonlinear_solver.setup();
 
     if (scene.active_law_name != "none")
       postprocessors.push_back(std::make_unique<ActiveStressStatistics>(access));

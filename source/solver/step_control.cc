@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace sarcomere
@@ -37,18 +38,28 @@ namespace sarcomere
   void
   StepControl::accept()
   {
-    cuts = 0;
-    dt   = std::min(2 * dt, parameters.time_step);
+    if (level > 0)
+      --level;
+    dt = std::ldexp(parameters.time_step, -int(level));
   }
 
   void
   StepControl::reject(const double t_new, const std::string &reason)
   {
+    ++failures;
     std::ostringstream message;
-    message << "Newton's method did not converge at t = " << t_new << " after "
-            << cuts << " step cuts (Time/Maximum step cuts); " << reason << ".";
-    AssertThrow(cuts < parameters.max_step_cuts, ExcMessage(message.str()));
-    ++cuts;
-    dt *= 0.5;
+    message << std::setprecision(10) << "Newton's method did not converge at t = "
+            << t_new << " with the step " << dt << ", ";
+    if (level >= parameters.max_step_cuts)
+      message << "the smallest allowed (Time/Time step / 2^" << parameters.max_step_cuts
+              << ", Time/Maximum step cuts); " << reason << ".";
+    else
+      message << "after " << failures << " failed steps in all (Time/Maximum "
+              << "failed steps); " << reason << ".";
+    AssertThrow(level < parameters.max_step_cuts &&
+                  failures <= parameters.max_failed_steps,
+                ExcMessage(message.str()));
+    ++level;
+    dt = std::ldexp(parameters.time_step, -int(level));
   }
 } // namespace sarcomere

@@ -44,13 +44,6 @@ namespace sarcomere
     void
     commit(const Vector<double> &u);
 
-    // Largest cell residual entry of the last assembly.
-    double
-    force_scale() const
-    {
-      return force_scale_;
-    }
-
   private:
     struct ScratchData;
     struct CopyData;
@@ -68,7 +61,6 @@ namespace sarcomere
     ActiveLaw                         &active_law;
     TimerOutput                       &timer;
     std::unique_ptr<FunctionParser<3>> pressure;
-    double                             force_scale_ = 0;
   };
 } // namespace sarcomere
 

@@ -12,6 +12,7 @@
 #include <sarcomere/solver/assembler.h>
 #include <sarcomere/solver/discretisation.h>
 
+#include <limits>
 #include <vector>
 
 namespace sarcomere
@@ -32,9 +33,19 @@ namespace sarcomere
                     Assembler            &assembler,
                     TimerOutput          &timer);
 
-    // Sizes the Jacobian on the sparsity pattern of the discretisation.
+    // Sizes the Jacobian on the sparsity pattern of the discretisation and
+    // measures the force scale in the reference configuration (the
+    // quadrature-point history must be set up).
     void
     setup();
+
+    // The residual max-norm below which a residual is round-off: 1e3
+    // machine epsilons of the force scale of the problem.
+    double
+    round_off_floor() const
+    {
+      return 1e3 * std::numeric_limits<double>::epsilon() * force_scale;
+    }
 
     // Solves R(u; t_new) = 0 starting from u, the accepted solution at the
     // previous time (the assembler's step must be set). On success u is the
@@ -59,6 +70,7 @@ namespace sarcomere
     TimerOutput          &timer;
     SparseMatrix<double>  matrix;
     SparseDirectUMFPACK   factorization;
+    double                force_scale = 0;
   };
 } // namespace sarcomere
 

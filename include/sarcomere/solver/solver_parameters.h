@@ -25,7 +25,8 @@ namespace sarcomere
   {
     double       end_time;
     double       time_step;
-    unsigned int max_step_cuts; // halvings of a failed step before giving up
+    unsigned int max_step_cuts;    // smallest step: time_step / 2^max_step_cuts
+    unsigned int max_failed_steps; // failed Newton solves in a run
 
     static void
     declare_parameters(ParameterHandler &prm);

@@ -1,6 +1,9 @@
 // Time-step control: steps of Time/Time step that never cross a point of
-// the nominal grid k * Time step, halved when Newton fails and grown back
-// after successes.
+// the nominal grid k * Time step, halved when Newton fails and doubled back
+// after each success. A step is never smaller than Time step /
+// 2^(Maximum step cuts), and a run stops after Maximum failed steps failures
+// in all: a load that fails from some time on ends the run with a message
+// instead of shrinking the step without end.
 #ifndef sarcomere_solver_step_control_h
 #define sarcomere_solver_step_control_h
 
@@ -28,8 +31,8 @@ namespace sarcomere
     void
     accept();
 
-    // The step to t_new failed: halve the step, or throw with `reason` once
-    // Time/Maximum step cuts halvings in a row have failed.
+    // The step to t_new failed: halve the step, or throw with `reason` if
+    // the step is already the smallest or the budget of failures is spent.
     void
     reject(const double t_new, const std::string &reason);
 
@@ -42,7 +45,8 @@ namespace sarcomere
   private:
     const TimeParameters &parameters;
     double                dt;
-    unsigned int          cuts = 0;
+    unsigned int          level    = 0; // dt = Time step / 2^level
+    unsigned int          failures = 0; // in the whole run
   };
 } // namespace sarcomere
 
