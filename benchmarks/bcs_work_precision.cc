@@ -55,30 +55,28 @@ namespace
         run_seconds      = std::min(run_seconds, seconds_since(start));
       }
 
-    // update() alone, on the states of the run: at least 2e6 calls.
-    std::vector<BCSState>          states(1);
-    std::vector<ElectricalCommand> commands;
-    std::vector<double>            strains;
+    // update(old, e1D, t_n, t_{n+1}, activation) alone, on the states of
+    // the run: at least 2e6 calls.
+    const BCSActivation   activation = {problem.depolarization_time,
+                                        problem.action_potential_duration,
+                                        problem.heart_period};
+    std::vector<BCSState> states(1, law.initial_state(0., 0., 0.));
+    std::vector<double>   strains;
     for (unsigned int n = 0; n < n_steps; ++n)
       {
         const double t0 = n * dt, t1 = (n + 1) * dt;
-        commands.push_back(electrical_command(t0,
-                                              t1,
-                                              problem.depolarization_time,
-                                              problem.action_potential_duration,
-                                              problem.heart_period,
-                                              p.katp,
-                                              p.krs));
         strains.push_back(problem.fibre_strain(t1));
         states.push_back(
-          law.update(states.back(), strains.back(), commands.back(), dt).state);
+          law.update(states.back(), strains.back(), t0, t1, activation).state);
       }
     const unsigned int repeats = 1 + 2000000 / n_steps;
     double             sink    = 0;
     const auto         start   = Clock::now();
     for (unsigned int repeat = 0; repeat < repeats; ++repeat)
       for (unsigned int n = 0; n < n_steps; ++n)
-        sink += law.update(states[n], strains[n], commands[n], dt).stress;
+        sink +=
+          law.update(states[n], strains[n], n * dt, (n + 1) * dt, activation)
+            .stress;
     const double ns = 1e9 * seconds_since(start) / (double(repeats) * n_steps);
     if (!std::isfinite(sink))
       std::cerr << "non-finite stress" << std::endl;

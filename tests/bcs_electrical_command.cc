@@ -1,5 +1,5 @@
-// electrical_command(): exact step averages of |u| and |u|+ (MODEL.md §2,
-// (E1) of doc/bcs_time_discretisation.md) for steps at rest, straddling a
+// electrical_command(): exact step averages of |u| and |u|+ for the command
+// (C1) ((E1) of doc/bcs_time_discretisation.md §2) for steps at rest, straddling a
 // depolarisation, a repolarisation, the next beat, several beats, and for
 // APD = hp, APD = 0 and t1 = t0, against averages of u(t) sampled at 10^6
 // points per step; and is_depolarized() at the switch times.

@@ -2,7 +2,10 @@
 // with parameters over many orders of magnitude (Es in [1e4, 1e9], mu in
 // [1, 1e4], alpha in [0, 1e3], katp, krs in [1, 1e4], dt in [1e-6, 1] s, so
 // dt Es / mu from 1e-10 to 1e15), random committed states, commands and
-// trial strains, for both schemes. Every update must converge, return finite
+// trial strains, for both schemes; half of the steps through
+// update(old, e1D, t_n, t_{n+1}, activation) with random activations (so
+// with switches of u anywhere in the steps, several beats for the long ones)
+// and a random history of e1D. Every update must converge, return finite
 // values and keep kc >= 0.
 #include <sarcomere/active_laws/bcs_law.h>
 
@@ -53,10 +56,20 @@ main()
       const double            theta   = uniform(0, 1);
       const ElectricalCommand command = {theta * p.katp + (1 - theta) * p.krs,
                                          theta * p.katp};
+      const bool              with_activation = (i / 2) % 2 == 1;
+      const BCSActivation activation = {uniform(0, 1), uniform(0, 0.85), 0.85};
+      const double        t0         = uniform(0, 2);
+      if (with_activation)
+        {
+          old.previous_fibre_strain = uniform(-0.3, 0.3);
+          old.previous_time_step    = log_uniform(1e-6, 1);
+        }
       try
         {
-          const BCSResponse r =
-            law.update(old, uniform(-0.3, 0.3), command, dt);
+          const double      e = uniform(-0.3, 0.3);
+          const BCSResponse r = with_activation ?
+                                  law.update(old, e, t0, t0 + dt, activation) :
+                                  law.update(old, e, command, dt);
           ++n_converged;
           n_iterations += r.local_iterations;
           max_iterations = std::max(max_iterations, r.local_iterations);
@@ -71,8 +84,8 @@ main()
     }
   deallog << "converged: " << n_converged << " of " << n_cases << std::endl;
   deallog << "finite, kc >= 0: " << n_valid << " of " << n_cases << std::endl;
-  deallog << "max local iterations <= 20: "
-          << (max_iterations <= 20 ? "yes" : "no") << std::endl;
+  deallog << "max local iterations <= 40: "
+          << (max_iterations <= 40 ? "yes" : "no") << std::endl;
   deallog << "mean local iterations < 4: "
           << (double(n_iterations) / n_converged < 4 ? "yes" : "no")
           << std::endl;

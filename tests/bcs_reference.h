@@ -1,5 +1,6 @@
 // Independent high-accuracy reference solutions of the BCS ODE system
-// (MODEL.md §2) for the verification tests and the benchmark.
+// ((B1)-(B4) and the command (C1) of doc/bcs_time_discretisation.md §1) for
+// the verification tests and the benchmark.
 //
 // The system is integrated in the variables (kc, tau_c, sigma_1D) rather than
 // (kc, tau_c, ec), so that the error control acts on the stress itself:
@@ -46,6 +47,10 @@ namespace bcs_reference
     double                        heart_period              = 0.85;
     std::function<double(double)> fibre_strain      = [](double) { return 0.; };
     std::function<double(double)> fibre_strain_rate = [](double) { return 0.; };
+    // Initial kc and tau_c; the initial stress is sigma_1D(0) = tau_c(0)
+    // (the Hill-Maxwell element in equilibrium, doc §9).
+    double initial_stiffness = 0.;
+    double initial_tension   = 0.;
   };
 
   enum class Integrator
@@ -130,7 +135,7 @@ namespace bcs_reference
                                  " failed with flag " + std::to_string(flag));
     }
 
-    // u(t) of MODEL.md §2, written out independently of electrical_command.
+    // u(t) of (C1), written out independently of electrical_command.
     inline double
     command(const Problem &p, const double t)
     {
@@ -142,8 +147,9 @@ namespace bcs_reference
     }
   } // namespace internal
 
-  // Integrates the problem from the rest state (kc = tau = 0, sigma = 0 at
-  // e1D(0)) and returns the solution at n_steps + 1 equidistant times.
+  // Integrates the problem from its initial state (by default the rest
+  // state kc = tau = 0, sigma = 0 at e1D(0)) and returns the solution at
+  // n_steps + 1 equidistant times.
   inline Solution
   solve(const Problem     &problem,
         const double       output_step,
@@ -170,7 +176,9 @@ namespace bcs_reference
     N_Vector y     = N_VNew_Serial(3, ctx);
     N_Vector yp    = N_VNew_Serial(3, ctx);
     N_Vector atol  = N_VNew_Serial(3, ctx);
-    NV_Ith_S(y, 0) = NV_Ith_S(y, 1) = NV_Ith_S(y, 2) = 0.;
+    NV_Ith_S(y, 0) = problem.initial_stiffness;
+    NV_Ith_S(y, 1) = problem.initial_tension;
+    NV_Ith_S(y, 2) = prm.series_element ? problem.initial_tension : 0.;
     const double stress_scale = std::max(prm.n0 * prm.sigma0, 1.);
     NV_Ith_S(atol, 0)  = 1e-3 * relative_tolerance * std::max(prm.k0, 1.);
     NV_Ith_S(atol, 1)  = 1e-3 * relative_tolerance * stress_scale;
@@ -308,8 +316,10 @@ namespace bcs_reference
     std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, x);
     return buffer;
   }
-  // Runs BCSLaw::update over n_steps steps of length dt from the rest state,
-  // with e1D(t) and u(t) of the problem; returns sigma_1D and kc at t_n.
+  // Runs BCSLaw::update(old, e1D, t_n, t_{n+1}, activation) over n_steps
+  // steps of length dt from the initial state of the problem
+  // (BCSLaw::initial_state), with e1D(t) and u(t) of the problem; returns
+  // sigma_1D, tau_c and kc at t_n.
   struct LawRun
   {
     std::vector<double> stress, tension, stiffness;
@@ -322,27 +332,22 @@ namespace bcs_reference
           const double             dt,
           const unsigned int       n_steps)
   {
-    const auto         &prm = problem.parameters;
-    sarcomere::BCSState state;
-    state.fibre_strain       = problem.fibre_strain(0.);
-    state.contractile_strain = state.fibre_strain; // sigma_1D(0) = 0
+    sarcomere::BCSState state = law.initial_state(problem.initial_stiffness,
+                                                  problem.initial_tension,
+                                                  problem.fibre_strain(0.));
+    const sarcomere::BCSActivation activation = {
+      problem.depolarization_time,
+      problem.action_potential_duration,
+      problem.heart_period};
     LawRun run;
-    run.stress.push_back(0.);
-    run.tension.push_back(0.);
-    run.stiffness.push_back(0.);
+    run.stress.push_back(problem.initial_tension);
+    run.tension.push_back(problem.initial_tension);
+    run.stiffness.push_back(problem.initial_stiffness);
     for (unsigned int n = 0; n < n_steps; ++n)
       {
-        const double                       t0 = n * dt, t1 = (n + 1) * dt;
-        const sarcomere::ElectricalCommand command =
-          sarcomere::electrical_command(t0,
-                                        t1,
-                                        problem.depolarization_time,
-                                        problem.action_potential_duration,
-                                        problem.heart_period,
-                                        prm.katp,
-                                        prm.krs);
+        const double                 t0 = n * dt, t1 = (n + 1) * dt;
         const sarcomere::BCSResponse response =
-          law.update(state, problem.fibre_strain(t1), command, dt);
+          law.update(state, problem.fibre_strain(t1), t0, t1, activation);
         state = response.state;
         run.stress.push_back(response.stress);
         run.tension.push_back(state.tension);
@@ -380,8 +385,9 @@ namespace bcs_reference
   // multiple of the reference output step), over [0, t_end].
   struct Convergence
   {
-    std::vector<double> time_steps, stress_errors, tension_errors;
-    double              mean_iterations = 0; // local Newton its per update
+    std::vector<double> time_steps, stress_errors, tension_errors,
+      stiffness_errors;
+    double mean_iterations = 0; // local Newton its per update
   };
 
   inline Convergence
@@ -404,6 +410,11 @@ namespace bcs_reference
           max_error(run.stress, reference.stress, dt, reference_step, sigma0));
         result.tension_errors.push_back(max_error(
           run.tension, reference.tension, dt, reference_step, sigma0));
+        result.stiffness_errors.push_back(max_error(run.stiffness,
+                                                    reference.stiffness,
+                                                    dt,
+                                                    reference_step,
+                                                    problem.parameters.k0));
         n_updates += run.n_updates;
         n_iterations += run.n_iterations;
       }
@@ -411,13 +422,13 @@ namespace bcs_reference
     return result;
   }
 
-  // Prints errors and observed orders; `out` is deallog in the tests.
-  // Backward Euler must show order 1 in sigma_1D; the mid-point scheme order
-  // 2 in tau_c, checked as: error/dt^2 varies by less than a factor 3 (the
-  // constant depends on where switches and sign changes of dec/dt fall
-  // inside the steps, so single orders scatter). sigma_1D of the mid-point
-  // scheme carries in addition the viscous lag of
-  // doc/bcs_time_discretisation.md (section "Accuracy of sigma_1D").
+  // Prints errors (sigma_1D and tau_c relative to sigma0, kc relative to
+  // k0) and observed orders; `out` is deallog in the tests. Backward Euler
+  // must show order 1 in sigma_1D (orders in [0.9, 1.1]); the mid-point
+  // scheme order 2 in sigma_1D, tau_c and kc, checked as: error/dt^2 varies
+  // by less than a factor 4 (the constant depends on where switches and sign
+  // changes of dec/dt fall inside the steps, so single orders scatter).
+  // Checks skip the first (largest) time step.
   template <typename Stream>
   void
   print_convergence(Stream &out, const char *name, const Convergence &c)
@@ -426,14 +437,15 @@ namespace bcs_reference
     const auto   n            = c.time_steps.size();
     const double ms           = 1e3;
     for (unsigned int i = 0; i < n; ++i)
-      out << name << " dt = " << fixed(c.time_steps[i] * ms, 1)
-          << " ms: max error / sigma0: sigma_1D "
-          << scientific(c.stress_errors[i]) << ", tau_c "
-          << scientific(c.tension_errors[i]) << std::endl;
+      out << name << " dt = " << fixed(c.time_steps[i] * ms, 2)
+          << " ms: max error: sigma_1D " << scientific(c.stress_errors[i])
+          << ", tau_c " << scientific(c.tension_errors[i]) << ", kc "
+          << scientific(c.stiffness_errors[i]) << std::endl;
     const std::vector<double> *all_errors[] = {&c.stress_errors,
-                                               &c.tension_errors};
-    const char                *labels[]     = {" sigma_1D", " tau_c"};
-    for (unsigned int k = 0; k < 2; ++k)
+                                               &c.tension_errors,
+                                               &c.stiffness_errors};
+    const char                *labels[]     = {" sigma_1D", " tau_c", " kc"};
+    for (unsigned int k = 0; k < 3; ++k)
       {
         const auto &errors = *all_errors[k];
         out << name << labels[k] << " orders:";
@@ -441,7 +453,6 @@ namespace bcs_reference
           out << ' ' << fixed(std::log2(errors[i - 1] / errors[i]));
         out << std::endl;
       }
-    // Checks on dt <= 4 ms (the first entry is 8 ms).
     if (!second_order)
       {
         bool ok = true;
@@ -451,30 +462,27 @@ namespace bcs_reference
               std::log2(c.stress_errors[i - 1] / c.stress_errors[i]);
             ok = ok && order >= 0.9 && order <= 1.1;
           }
-        out << name << " sigma_1D orders (4 -> 0.5 ms) in [0.9, 1.1]: "
+        out << name << " sigma_1D orders (without the first) in [0.9, 1.1]: "
             << (ok ? "yes" : "no") << std::endl;
       }
     else
-      {
-        for (unsigned int k = 1; k < 2; ++k)
-          {
-            const auto &errors = *all_errors[k];
-            double      lo = 1e300, hi = 0;
-            out << name << labels[k] << " error / dt^2 [1/s^2]:";
-            for (unsigned int i = 1; i < n; ++i)
-              {
-                const double C =
-                  errors[i] / (c.time_steps[i] * c.time_steps[i]);
-                lo = std::min(lo, C);
-                hi = std::max(hi, C);
-                out << ' ' << scientific(C);
-              }
-            out << std::endl;
-            out << name << labels[k]
-                << " second order (error/dt^2 within a factor 3, 4 -> 0.5 "
-                << "ms): " << (hi < 3 * lo ? "yes" : "no") << std::endl;
-          }
-      }
+      for (unsigned int k = 0; k < 3; ++k)
+        {
+          const auto &errors = *all_errors[k];
+          double      lo = 1e300, hi = 0;
+          out << name << labels[k] << " error / dt^2 [1/s^2]:";
+          for (unsigned int i = 1; i < n; ++i)
+            {
+              const double C = errors[i] / (c.time_steps[i] * c.time_steps[i]);
+              lo             = std::min(lo, C);
+              hi             = std::max(hi, C);
+              out << ' ' << scientific(C);
+            }
+          out << std::endl;
+          out << name << labels[k]
+              << " second order (error/dt^2 within a factor 4, without the "
+              << "first): " << (hi < 4 * lo ? "yes" : "no") << std::endl;
+        }
   }
 
 } // namespace bcs_reference

@@ -3,8 +3,8 @@
 // 1.6 1/s, so dec/dt changes sign many times and the alpha |dec/dt| and
 // kc dec/dt terms matter) and the twitch activation Td = 0.1 s, APD = 0.3 s,
 // against the independent IDAS reference of bcs_reference.h: maximal errors
-// of sigma_1D and tau_c over t in [0, 0.8] s, and observed orders, with the
-// series element (Es = 3e6 Pa, mu = 70 Pa s) and with a rigid one.
+// of sigma_1D, tau_c and kc over t in [0, 0.8] s, and observed orders, with
+// the series element (Es = 3e6 Pa, mu = 70 Pa s) and with a rigid one.
 #include <sarcomere/active_laws/bcs_law.h>
 
 #include "bcs_reference.h"

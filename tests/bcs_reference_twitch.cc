@@ -1,12 +1,12 @@
 // Isometric twitch (e1D = 0) of the BCS law with the typical SI parameters of
-// MODEL.md §2 and a zero initial state, against an independent adaptive BDF
-// solution (IDAS, rtol 1e-11) that is itself checked against a 5th-order
-// SDIRK solution (ARKODE). Prints the maximal errors of sigma_1D and tau_c
-// over one beat (t in [0, 0.8] s) for both schemes and dt = 8 ... 0.5 ms, and
-// the observed orders. Case 1: Td = 0.1 s, APD = 0.3 s, so the switches of u
-// fall on step boundaries (except Td for dt = 8 ms); case 2: they never do;
-// case 3: case 1 with Es = 1e8 Pa. The first-order viscous lag of the
-// mid-point stress is compared with its prediction.
+// doc/bcs_time_discretisation.md §1 and a zero initial state, against an
+// independent adaptive BDF solution (IDAS, rtol 1e-11) that is itself checked
+// against a 5th-order SDIRK solution (ARKODE). Prints the maximal errors of
+// sigma_1D, tau_c and kc over one beat (t in [0, 0.8] s) for both schemes of
+// BCSLaw::update(old, e1D, t_n, t_{n+1}, activation) and dt = 8 ... 0.5 ms,
+// and the observed orders. Case 1: Td = 0.1 s, APD = 0.3 s, so the switches
+// of u fall on step boundaries (except Td for dt = 8 ms); case 2: they never
+// do; case 3: case 1 with Es = 1e8 Pa.
 #include <sarcomere/active_laws/bcs_law.h>
 
 #include "bcs_reference.h"
@@ -21,44 +21,24 @@ namespace
   const unsigned int        n_outputs   = 1600; // t in [0, 0.8] s
   const std::vector<double> time_steps  = {8e-3, 4e-3, 2e-3, 1e-3, 5e-4};
 
-  // Prints the study of both schemes; returns the mid-point one.
-  Convergence
+  // Prints the study of both schemes.
+  void
   study(const Problem &problem)
   {
     const Solution reference =
       solve(problem, output_step, n_outputs, Integrator::ida_bdf, 1e-11);
-    Convergence result;
     for (const auto scheme :
          {BCSTimeScheme::backward_euler, BCSTimeScheme::midpoint})
       {
-        result = convergence(BCSLaw(problem.parameters, scheme),
-                             problem,
-                             reference,
-                             time_steps);
+        const Convergence result = convergence(
+          BCSLaw(problem.parameters, scheme), problem, reference, time_steps);
         print_convergence(deallog,
                           scheme == BCSTimeScheme::midpoint ? "midpoint" :
                                                               "backward_euler",
                           result);
       }
-    return result;
   }
 
-  // The viscous lag of the mid-point stress when switches fall on step
-  // boundaries: (mu/Es) |d^2 tau_c/dt^2| dt/2 with the largest
-  // |d^2 tau_c/dt^2| = n0 sigma0 katp^2 just after depolarisation.
-  void
-  compare_with_lag(const Problem &problem, const Convergence &c)
-  {
-    const auto &p = problem.parameters;
-    for (unsigned int i = 2; i < c.time_steps.size(); ++i)
-      {
-        const double lag =
-          p.mu / p.Es * p.n0 * p.katp * p.katp * c.time_steps[i] / 2.;
-        deallog << "midpoint dt = " << fixed(c.time_steps[i] * 1e3, 1)
-                << " ms: sigma_1D error / ((mu/Es) n0 katp^2 dt/2) = "
-                << fixed(c.stress_errors[i] / lag) << std::endl;
-      }
-  }
 } // namespace
 
 int
@@ -96,33 +76,22 @@ main()
           << " 1/s (krs = " << fixed(twitch.parameters.krs, 1) << " 1/s)"
           << std::endl;
 
-  deallog << "case 1: Td = 0.1 s, APD = 0.3 s (switches on step boundaries)"
-          << std::endl;
-  compare_with_lag(twitch, study(twitch));
+  deallog
+    << "case 1: Td = 0.1 s, APD = 0.3 s (switches on step boundaries, except Td for dt = 8 ms)"
+    << std::endl;
+  study(twitch);
 
-  deallog << "case 2: Td = 0.10037 s, APD = 0.30011 s (switches inside steps)"
-          << std::endl;
+  deallog
+    << "case 2: Td = 0.10037 s, APD = 0.30011 s (switches inside steps, at places that depend on dt; see bcs_switch_orders for fixed places)"
+    << std::endl;
   Problem shifted                   = twitch;
   shifted.depolarization_time       = 0.10037;
   shifted.action_potential_duration = 0.30011;
-  {
-    // Here sigma_1D at the end of a step that contains a switch misses the
-    // unresolved viscous layer (width mu/Es) of size up to
-    // (mu/Es) n0 sigma0 max(katp, krs), whatever the scheme.
-    const Convergence c     = study(shifted);
-    const auto       &p     = shifted.parameters;
-    const double      layer = p.mu / p.Es * p.n0 * std::max(p.katp, p.krs);
-    bool              below = true;
-    for (unsigned int i = 1; i < c.time_steps.size(); ++i)
-      below = below && c.stress_errors[i] <= c.tension_errors[i] + layer;
-    deallog << "midpoint sigma_1D error <= tau_c error + (mu/Es) n0 "
-            << "max(katp, krs) = " << scientific(layer)
-            << " (4 -> 0.5 ms): " << (below ? "yes" : "no") << std::endl;
-  }
+  study(shifted);
 
   deallog << "case 3: case 1 with a stiffer series element, Es = 1e8 Pa"
           << std::endl;
   Problem stiff       = twitch;
   stiff.parameters.Es = 1e8;
-  compare_with_lag(stiff, study(stiff));
+  study(stiff);
 }

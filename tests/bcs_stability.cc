@@ -1,4 +1,5 @@
-// Stability of the implicit BCS schemes (MODEL.md §3): two heart beats with
+// Stability of the implicit BCS schemes (doc/bcs_time_discretisation.md
+// §3-§5): two heart beats with
 // dt = 1 ms >> mu/Es (dt Es/mu = 43 for Es = 3e6 Pa, 1429 for Es = 1e8 Pa),
 // steps with large katp dt, and a quick release that makes alpha |dec/dt| dt
 // large. Prints max |sigma_1D| / sigma0, min kc and whether everything stays
@@ -59,7 +60,7 @@ namespace
   }
 
   // The seed's update: forward Euler of mu dec/dt = Es (e1D - ec) - tau_c
-  // (its eq. (3) with tau_c/Es, MODEL.md §2) and of the kc, tau_c equations.
+  // (its eq. (3) with tau_c/Es, i.e. (B3)) and of the kc, tau_c equations.
   void
   explicit_update(const BCSParameters &p, const double dt, const double t_end)
   {

@@ -67,177 +67,565 @@ namespace sarcomere
       return f;
     }
 
+    // psi_k(z) = \int_0^1 r^k/k! e^{-z r} dr, k = 0, 1, 2, for z >= 0, as
+    // the weights of (MP5): E = e^{-z}, w0 = z psi_0 = 1 - E, w1 = z psi_1,
+    // w2 = 2 z psi_2. For z >= 1 by the recurrence
+    // psi_k = (psi_{k-1} - E/k!)/z (stable there), for z < 1 by the series
+    // psi_k = sum_j (-z)^j / (j! k! (j + k + 1)).
+    struct PsiFunctions
+    {
+      double E, w0, w1, w2;
+    };
+
+    PsiFunctions
+    psi_functions(const double z)
+    {
+      PsiFunctions f;
+      f.E  = std::exp(-z);
+      f.w0 = -std::expm1(-z);
+      if (z < 1.)
+        {
+          constexpr unsigned int n_terms      = 18;
+          static const auto      coefficients = []() {
+            std::array<std::array<double, n_terms>, 2> c{};
+            double                                     factorial = 1.; // j!
+            for (unsigned int j = 0; j < n_terms; ++j)
+              {
+                c[0][j] = 1. / (factorial * (j + 2.));
+                c[1][j] = 1. / (2. * factorial * (j + 3.));
+                factorial *= j + 1.;
+              }
+            return c;
+          }();
+          double psi1 = coefficients[0][n_terms - 1];
+          double psi2 = coefficients[1][n_terms - 1];
+          for (unsigned int j = n_terms - 1; j-- > 0;)
+            {
+              psi1 = coefficients[0][j] - z * psi1;
+              psi2 = coefficients[1][j] - z * psi2;
+            }
+          f.w1 = z * psi1;
+          f.w2 = 2. * z * psi2;
+        }
+      else
+        {
+          const double psi0 = f.w0 / z;
+          const double psi1 = (psi0 - f.E) / z;
+          const double psi2 = (psi1 - 0.5 * f.E) / z;
+          f.w1              = z * psi1;
+          f.w2              = 2. * z * psi2;
+        }
+      return f;
+    }
+
     double
     sign(const double x)
     {
       return (x > 0.) ? 1. : ((x < 0.) ? -1. : 0.);
     }
 
-    // kc and tau_c at t_{n+1} as functions of the mean contractile rate
-    // v = (ec_{n+1} - ec_n)/dt, and d tau_c/dv = dtension_dv + s dtension_ds,
-    // where s = d|v|/dv (+-1; 0 at v = 0 gives the mean of the one-sided
-    // derivatives).
-    struct Kinetics
+    // A piece of the step on which u is constant: length, |u| and |u|_+.
+    struct Segment
+    {
+      double length, abs_u, pos_u;
+    };
+
+    // The command over one step [t0, t1]: either the pieces of constant u
+    // of (C1) for an activation (doc §2, exact), or one piece with the
+    // averages (E1).
+    class StepCommand
+    {
+    public:
+      StepCommand(const double         t0,
+                  const double         t1,
+                  const BCSActivation &activation,
+                  const double         katp,
+                  const double         krs)
+        : t0(t0)
+        , t1(t1)
+        , activation(&activation)
+        , average{0., 0.}
+        , katp(katp)
+        , krs(krs)
+      {}
+
+      StepCommand(const ElectricalCommand &command, const double dt)
+        : t0(0.)
+        , t1(dt)
+        , activation(nullptr)
+        , average(command)
+        , katp(0.)
+        , krs(0.)
+      {}
+
+      // Calls f(segment) for the pieces of [t0, t1] in order. The switch
+      // times Td + k hp and Td + k hp + APD are computed from the beat index
+      // k, so that neighbouring pieces share their end points; pieces of
+      // zero length are skipped, so a switch that moves through t0 or t1
+      // changes the pieces continuously. No allocation.
+      template <typename F>
+      void
+      for_each_segment(F &&f) const
+      {
+        if (activation == nullptr)
+          {
+            f(Segment{t1 - t0, average.abs_u, average.pos_u});
+            return;
+          }
+        const double Td   = activation->depolarization_time;
+        const double APD  = activation->action_potential_duration;
+        const double hp   = activation->heart_period;
+        double       t    = t0;
+        const auto   emit = [&](const double end, const bool depolarized) {
+          const double e = std::min(end, t1);
+          if (e > t)
+            {
+              f(Segment{e - t,
+                        depolarized ? katp : krs,
+                        depolarized ? katp : 0.});
+              t = e;
+            }
+        };
+        if (t < Td)
+          emit(Td, false);
+        if (t1 > Td)
+          // Start one beat early: a floor() off by one ulp only produces
+          // empty pieces.
+          for (double k = std::max(std::floor((t - Td) / hp) - 1., 0.); t < t1;
+               k += 1.)
+            {
+              emit(Td + k * hp + APD, true);
+              emit(Td + (k + 1.) * hp, false);
+            }
+      }
+
+      // No depolarised time in [t0, t1]: then kc and tau_c only decay.
+      bool
+      at_rest() const
+      {
+        return activation ? !(t1 > activation->depolarization_time) :
+                            !(average.pos_u > 0.);
+      }
+
+      // The averages (E1) over the step.
+      ElectricalCommand
+      averages() const
+      {
+        if (activation == nullptr)
+          return average;
+        ElectricalCommand c{0., 0.};
+        for_each_segment([&](const Segment &segment) {
+          c.abs_u += segment.length * segment.abs_u;
+          c.pos_u += segment.length * segment.pos_u;
+        });
+        return {c.abs_u / (t1 - t0), c.pos_u / (t1 - t0)};
+      }
+
+    private:
+      const double               t0, t1;
+      const BCSActivation *const activation;
+      const ElectricalCommand    average;
+      const double               katp, krs;
+    };
+
+    // What the step computes for a given mean contractile rate v: kc, tau_c
+    // and sigma_1D at t_{n+1} (for the series element: the stress that the
+    // Maxwell branch (MP5) predicts, to be matched with Es (e1D - ec)), and
+    // the derivatives of tau_c and of that stress with respect to v (on the
+    // branch s = d|v|/dv, s = 0 giving the mean of the one-sided ones) and of
+    // the stress with respect to e1D at t_{n+1}.
+    struct StepValues
     {
       double stiffness;
       double tension;
       double dtension_dv;
-      double dtension_ds;
+      double stress;
+      double dstress_dv;
+      double dstress_de;
+      // Derivative with respect to the trial stress Es (e1D - ec) that
+      // fixes the end-point contractile rate (MP4); 0 for backward Euler.
+      double dstress_dtrial = 0.;
     };
 
-    // R(ec_{n+1}) of (BE4)/(MP4) at ec_n + delta, and its derivative
-    // dR/d ec = dresidual + s dresidual_ds; dresidual_plus_Es is dresidual
-    // + Es, computed without cancellation.
+    // kc and tau_c with their derivatives d/dv during the walk over the
+    // pieces of a step.
+    struct KineticsState
+    {
+      double kc, dkc, tau, dtau;
+    };
+
+    // (MP1)-(MP2) over one piece of constant u, length h: the exact solution
+    // of (B1)-(B2) with the rate frozen at v (s = d|v|/dv), x = h b:
+    //   kc_b  = kc_a E + phi1 h n0 k0 |u|+,
+    //   tau_b = tau_a E + phi1 h n0 sigma0 |u|+
+    //           + h v (kc_a E + (phi1 - phi2) h n0 k0 |u|+).
+    KineticsState
+    advance_kinetics(const BCSParameters &prm,
+                     const Segment       &segment,
+                     const double         v,
+                     const double         s,
+                     const KineticsState &a)
+    {
+      const double       h    = segment.length;
+      const double       rate = segment.abs_u + prm.alpha * std::abs(v);
+      const double       dx   = h * prm.alpha * s; // dx/dv
+      const PhiFunctions f    = phi_functions(h * rate);
+      const double       Sk   = h * prm.n0 * prm.k0 * segment.pos_u;
+      const double       St   = h * prm.n0 * prm.sigma0 * segment.pos_u;
+      const double       Q    = a.kc * f.E + (f.phi1 - f.phi2) * Sk;
+      const double       dQ =
+        a.dkc * f.E +
+        (-a.kc * f.E + (2. * f.phi2 - f.phi1 - 2. * f.phi3) * Sk) * dx;
+      KineticsState b;
+      b.kc   = a.kc * f.E + f.phi1 * Sk;
+      b.dkc  = a.dkc * f.E + (-a.kc * f.E + (f.phi2 - f.phi1) * Sk) * dx;
+      b.tau  = a.tau * f.E + f.phi1 * St + h * v * Q;
+      b.dtau = a.dtau * f.E + (-a.tau * f.E + (f.phi2 - f.phi1) * St) * dx +
+               h * Q + h * v * dQ;
+      return b;
+    }
+
+    // R(ec_{n+1}) = Es (e1D - ec_{n+1}) - sigma(v), (BE4)/(MP6), at
+    // ec_n + delta, and its derivative dR/d ec on the branch s.
     struct ResidualValue
     {
-      double   residual;
-      double   dresidual;
-      double   dresidual_plus_Es;
-      double   dresidual_ds;
-      Kinetics kinetics;
-
-      double
-      derivative(const double s) const
-      {
-        return dresidual + s * dresidual_ds;
-      }
-
-      double
-      derivative_plus_Es(const double s) const
-      {
-        return dresidual_plus_Es + s * dresidual_ds;
-      }
+      double     residual;
+      double     dresidual;
+      StepValues values;
     };
 
     // Everything of one step that does not depend on ec_{n+1}.
     class LocalProblem
     {
     public:
-      LocalProblem(const BCSParameters     &parameters,
-                   const BCSTimeScheme      scheme,
-                   const BCSState          &old,
-                   const double             e1d_new,
-                   const ElectricalCommand &command,
-                   const double             dt)
+      LocalProblem(const BCSParameters &parameters,
+                   const BCSTimeScheme  scheme,
+                   const BCSState      &old,
+                   const double         e1d_new,
+                   const StepCommand   &command,
+                   const double         dt)
         : prm(parameters)
         , scheme(scheme)
         , old(old)
         , e1d(e1d_new)
         , dt(dt)
-        , abs_u(command.abs_u)
-        , stiffness_source(dt * parameters.n0 * parameters.k0 * command.pos_u)
-        , tension_source(dt * parameters.n0 * parameters.sigma0 * command.pos_u)
+        , command(command)
+        , average(scheme == BCSTimeScheme::backward_euler ?
+                    command.averages() :
+                    ElectricalCommand{0., 0.})
         , old_stress(parameters.Es *
                      (old.fibre_strain - old.contractile_strain))
+        , mean_strain_rate((e1d_new - old.fibre_strain) / dt)
       {
-        if (scheme == BCSTimeScheme::midpoint && parameters.series_element)
+        if (scheme == BCSTimeScheme::midpoint)
+          command.for_each_segment([&](const Segment &) { ++n_segments; });
+        // (MP5): e1D interpolated through (t_{n-1}, t_n, t_{n+1}),
+        // de1D/dt(t) = mean_strain_rate + curvature (2 (t - t_n) - dt),
+        // or linearly (curvature = 0) without a previous step.
+        if (scheme == BCSTimeScheme::midpoint && old.previous_time_step > 0.)
           {
-            // (MP3): exponential trapezoidal rule for mu dec/dt = Es(e1D-ec)
-            // - tau, with z = dt Es / mu.
-            const PhiFunctions psi      = phi_functions(dt * prm.Es / prm.mu);
-            psi1_over_psi2              = psi.phi1 / psi.phi2;
-            inverse_compliance          = prm.mu / (dt * psi.phi2);
-            Es_minus_inverse_compliance = -prm.mu * psi.phi1 / (dt * psi.phi2);
+            const double h = old.previous_time_step;
+            const double previous_rate =
+              (old.fibre_strain - old.previous_fibre_strain) / h;
+            curvature     = (mean_strain_rate - previous_rate) / (dt + h);
+            dcurvature_de = 1. / (dt * (dt + h));
           }
       }
 
-      // (BE1)-(BE2) or (MP1)-(MP2).
-      Kinetics
-      kinetics(const double v) const
+      // de1D/dt at t_n + t (MP5), and its derivative w.r.t. e1D(t_{n+1}).
+      double
+      strain_rate(const double t) const
       {
-        const double rate = abs_u + prm.alpha * std::abs(v); // |u|+a|dec/dt|
-        Kinetics     k;
+        return mean_strain_rate + curvature * (2. * t - dt);
+      }
+
+      double
+      dstrain_rate_de(const double t) const
+      {
+        return 1. / dt + dcurvature_de * (2. * t - dt);
+      }
+
+      bool
+      kinetics_at_rest() const
+      {
+        return old.stiffness == 0. && old.tension == 0. && command.at_rest();
+      }
+
+      // kc, tau_c and the stress at t_{n+1} for the mean contractile rate v
+      // (with a rigid series element v = de1D/dt is the mean fibre rate).
+      StepValues
+      values(const double v, const double s, const double trial_stress) const
+      {
+        StepValues r;
         if (scheme == BCSTimeScheme::backward_euler)
           {
             // (BE1): kc (1 + dt b) = kc_n + dt n0 k0 |u|+,
-            // (BE2): tau (1 + dt b) = tau_n + dt kc v + dt n0 sigma0 |u|+.
-            const double D = 1. + dt * rate;
-            k.stiffness    = (old.stiffness + stiffness_source) / D;
-            k.tension =
-              (old.tension + tension_source + dt * k.stiffness * v) / D;
+            // (BE2): tau (1 + dt b) = tau_n + dt kc v + dt n0 sigma0 |u|+,
+            // b = |u| + alpha |v| with the averages (E1).
+            const double D =
+              1. + dt * (average.abs_u + prm.alpha * std::abs(v));
+            const double stiffness_source =
+              dt * prm.n0 * prm.k0 * average.pos_u;
+            const double tension_source =
+              dt * prm.n0 * prm.sigma0 * average.pos_u;
+            r.stiffness = (old.stiffness + stiffness_source) / D;
+            r.tension =
+              (old.tension + tension_source + dt * r.stiffness * v) / D;
             // d/dv with dD/dv = dt alpha s, dkc/dv = -kc (dD/dv) / D.
-            k.dtension_dv = dt * k.stiffness / D;
-            k.dtension_ds =
-              -dt * prm.alpha * (dt * v * k.stiffness / D + k.tension) / D;
+            r.dtension_dv =
+              dt * r.stiffness / D -
+              s * dt * prm.alpha * (dt * v * r.stiffness / D + r.tension) / D;
+            // (BE3): sigma = tau + mu v.
+            r.stress     = r.tension + prm.mu * v;
+            r.dstress_dv = r.dtension_dv + prm.mu;
+            r.dstress_de = 0.;
+            return r;
+          }
+
+        // (MP1)-(MP2) on each piece [a, b] of constant u (advance_kinetics),
+        // and (MP5) for the Maxwell branch with z = h Es/mu:
+        //   sigma_b = e^{-z} sigma_a + w0 f_b - w1 h f'_b
+        //             + w2 (tau_a - tau_b + h dtau/dt_b),
+        // f = tau + mu de1D/dt, dtau/dt_b from (B2) at b with the contractile
+        // rate r_b of (MP4): linear in time with mean v and end value
+        // w = (trial_stress - tau_{n+1})/mu.
+        const bool    series = prm.series_element;
+        KineticsState k{old.stiffness, 0., old.tension, 0.};
+        double        w = 0., dw_dv = 0.; // end-point rate, d w/dv
+        bool          w_known = false;
+        if (series && n_segments > 1)
+          {
+            // tau_{n+1} is needed before the walk: a first pass.
+            KineticsState end = k;
+            command.for_each_segment([&](const Segment &segment) {
+              end = advance_kinetics(prm, segment, v, s, end);
+            });
+            w       = (trial_stress - end.tau) / prm.mu;
+            dw_dv   = -end.dtau / prm.mu;
+            w_known = true;
+          }
+        double sigma = old_stress, dsigma = 0., dsigma_dw = 0., dsigma_de = 0.;
+        double t = 0.; // time since t_n
+        command.for_each_segment([&](const Segment &segment) {
+          const double        h = segment.length;
+          const KineticsState b = advance_kinetics(prm, segment, v, s, k);
+          t += h;
+          if (series)
+            {
+              if (!w_known) // one piece: tau_b = tau_{n+1}
+                {
+                  w       = (trial_stress - b.tau) / prm.mu;
+                  dw_dv   = -b.dtau / prm.mu;
+                  w_known = true;
+                }
+              // (MP4): dtau/dt at b from (B2) with the rate r_b.
+              const double theta  = 2. * t / dt - 1.;
+              const double r_b    = v * (1. - theta) + w * theta;
+              const double rate   = segment.abs_u + prm.alpha * std::abs(r_b);
+              const double taudot = -rate * b.tau + r_b * b.kc +
+                                    prm.n0 * prm.sigma0 * segment.pos_u;
+              const double dtaudot_dr = -prm.alpha * sign(r_b) * b.tau + b.kc;
+              const double dtaudot_dv =
+                -rate * b.dtau + r_b * b.dkc + dtaudot_dr * (1. - theta);
+              const double       dtaudot_dw = dtaudot_dr * theta;
+              const PsiFunctions p   = psi_functions(h * prm.Es / prm.mu);
+              const double       f_b = b.tau + prm.mu * strain_rate(t);
+              const double fdot_b = taudot + 2. * prm.mu * curvature; // f' at b
+              sigma = p.E * sigma + p.w0 * f_b - p.w1 * h * fdot_b +
+                      p.w2 * (k.tau - b.tau + h * taudot);
+              dsigma = p.E * dsigma + p.w0 * b.dtau - p.w1 * h * dtaudot_dv +
+                       p.w2 * (k.dtau - b.dtau + h * dtaudot_dv);
+              dsigma_dw = p.E * dsigma_dw + (p.w2 - p.w1) * h * dtaudot_dw;
+              dsigma_de = p.E * dsigma_de + p.w0 * prm.mu * dstrain_rate_de(t) -
+                          p.w1 * h * 2. * prm.mu * dcurvature_de;
+            }
+          k = b;
+        });
+        const double kc = k.kc, tau = k.tau, dtau = k.dtau;
+        r.stiffness   = kc;
+        r.tension     = tau;
+        r.dtension_dv = dtau;
+        if (series)
+          {
+            r.stress         = sigma;
+            r.dstress_dv     = dsigma + dsigma_dw * dw_dv;
+            r.dstress_de     = dsigma_de;
+            r.dstress_dtrial = dsigma_dw / prm.mu;
           }
         else
           {
-            // (MP1)-(MP2): exact solution of (B1)-(B2) over the step with
-            // the rates frozen at their step means, x = dt b:
-            //   kc  = kc_n E + phi1 dt n0 k0 |u|+,
-            //   tau = tau_n E + phi1 dt n0 sigma0 |u|+
-            //         + dt v (kc_n E + (phi1 - phi2) dt n0 k0 |u|+).
-            const double       x = dt * rate; // dx/dv = dt alpha s
-            const PhiFunctions f = phi_functions(x);
-            k.stiffness = old.stiffness * f.E + f.phi1 * stiffness_source;
-            const double Q =
-              old.stiffness * f.E + (f.phi1 - f.phi2) * stiffness_source;
-            const double dQ_dx =
-              -old.stiffness * f.E +
-              (2. * f.phi2 - f.phi1 - 2. * f.phi3) * stiffness_source;
-            k.tension =
-              old.tension * f.E + f.phi1 * tension_source + dt * v * Q;
-            k.dtension_dv = dt * Q;
-            k.dtension_ds =
-              dt * prm.alpha *
-              (-old.tension * f.E + (f.phi2 - f.phi1) * tension_source +
-               dt * v * dQ_dx);
+            // (B4) at t_{n+1}: sigma = tau + mu de1D/dt(t_{n+1}) (MP5), with
+            // de1D/dt(t_{n+1}) = v + curvature dt; the dependence on e1D
+            // through v is in dstress_dv, the rest in dstress_de.
+            r.stress     = tau + prm.mu * strain_rate(dt);
+            r.dstress_dv = dtau + prm.mu;
+            r.dstress_de = prm.mu * dt * dcurvature_de;
           }
-        return k;
+        return r;
       }
 
-      // (BE4): R = Es (e1D - ec) - tau - mu v,
-      // (MP4): R = Es (e1D - e1D_n) - (tau - tau_n)
-      //            + (psi1/psi2) (sigma_n - tau_n) - (mu/(dt psi2)) (ec-ec_n).
+      // (BE4)/(MP6): R = sigma_trial - sigma(v, sigma_trial) with the trial
+      // stress sigma_trial = Es (e1D - ec_n - delta) and v = delta/dt.
       ResidualValue
-      residual(const double delta) const
+      residual(const double delta, const double s) const
       {
         ResidualValue r;
-        const double  v       = delta / dt;
-        r.kinetics            = kinetics(v);
-        const double dtau_dec = r.kinetics.dtension_dv / dt;
-        r.dresidual_ds        = -r.kinetics.dtension_ds / dt;
-        if (scheme == BCSTimeScheme::backward_euler)
-          {
-            r.residual = prm.Es * (e1d - old.contractile_strain - delta) -
-                         r.kinetics.tension - prm.mu * v;
-            r.dresidual_plus_Es = -dtau_dec - prm.mu / dt;
-            r.dresidual         = r.dresidual_plus_Es - prm.Es;
-          }
-        else
-          {
-            r.residual = prm.Es * (e1d - old.fibre_strain) -
-                         (r.kinetics.tension - old.tension) +
-                         psi1_over_psi2 * (old_stress - old.tension) -
-                         inverse_compliance * delta;
-            r.dresidual_plus_Es = Es_minus_inverse_compliance - dtau_dec;
-            r.dresidual         = -inverse_compliance - dtau_dec;
-          }
+        const double  trial = prm.Es * (e1d - old.contractile_strain - delta);
+        r.values            = values(delta / dt, s, trial);
+        r.residual          = trial - r.values.stress;
+        r.dresidual =
+          -prm.Es * (1. - r.values.dstress_dtrial) - r.values.dstress_dv / dt;
         return r;
       }
 
       // Magnitude of the terms of R, for the relative tolerance.
       double
-      residual_scale(const double tension_at_zero_rate) const
+      residual_scale(const ResidualValue &at_zero) const
       {
         return std::abs(prm.Es * (e1d - old.contractile_strain)) +
                std::abs(old_stress) + std::abs(old.tension) +
-               std::abs(tension_at_zero_rate);
+               std::abs(at_zero.values.tension) +
+               std::abs(at_zero.values.stress);
       }
 
-      const BCSParameters &prm;
-      const BCSTimeScheme  scheme;
-      const BCSState      &old;
-      const double         e1d;
-      const double         dt;
-      const double         abs_u;
-      const double         stiffness_source; // dt n0 k0 |u|+
-      const double         tension_source;   // dt n0 sigma0 |u|+
-      const double         old_stress;       // Es (e1D_n - ec_n)
-      double               psi1_over_psi2              = 0;
-      double               inverse_compliance          = 0;
-      double               Es_minus_inverse_compliance = 0;
+      const BCSParameters    &prm;
+      const BCSTimeScheme     scheme;
+      const BCSState         &old;
+      const double            e1d;
+      const double            dt;
+      const StepCommand      &command;
+      const ElectricalCommand average;          // (E1), backward Euler only
+      const double            old_stress;       // Es (e1D_n - ec_n)
+      const double            mean_strain_rate; // (e1D - e1D_n)/dt
+      double                  curvature     = 0;
+      double                  dcurvature_de = 0;
+      unsigned int            n_segments    = 0; // pieces of constant u
     };
+
+    BCSResponse
+    solve(const BCSParameters &parameters,
+          const LocalProblem  &problem,
+          const BCSState      &old,
+          const double         e1d_new,
+          const double         dt)
+    {
+      BCSResponse response;
+      response.state                       = old;
+      response.state.fibre_strain          = e1d_new;
+      response.state.previous_fibre_strain = old.fibre_strain;
+      response.state.previous_time_step    = dt;
+
+      if (!parameters.series_element)
+        {
+          // (B4): rigid series element, ec = e1D, the kinetics with the mean
+          // rate v = (e1D - e1D_n)/dt. No local solve.
+          const double     v                = (e1d_new - old.fibre_strain) / dt;
+          const StepValues k                = problem.values(v, sign(v), 0.);
+          response.stress                   = k.stress;
+          response.dstress_dstrain          = k.dstress_dv / dt + k.dstress_de;
+          response.state.stiffness          = k.stiffness;
+          response.state.tension            = k.tension;
+          response.state.contractile_strain = e1d_new;
+          return response;
+        }
+
+      // Scalar equation R(ec) = 0 for ec = ec_n + delta. R is continuous
+      // and decreasing, smooth except at delta = 0 (the kink of |dec/dt|):
+      // the sign of R(ec_n) gives the branch (the sign of dec/dt), on which
+      // a Newton iteration safeguarded by a bracket [lower, upper] is run.
+      ResidualValue at_zero   = problem.residual(0., 0.);
+      const double  scale     = problem.residual_scale(at_zero);
+      const double  tolerance = relative_tolerance * scale;
+      AssertThrow(std::isfinite(at_zero.residual) && std::isfinite(tolerance),
+                  ExcBCSLocalSolveFailed(e1d_new, dt, at_zero.residual, 0));
+      double        delta   = 0.;
+      double        s       = 0.; // d|v|/dv at the current iterate
+      ResidualValue current = at_zero;
+      if (problem.kinetics_at_rest())
+        {
+          // kc = tau_c = 0 stay 0 whatever v: R is affine in delta, and
+          // one Newton step from 0 is its root. The same result as the
+          // iteration below, without its cost (points far from activity).
+          if (at_zero.residual != 0.)
+            {
+              delta                     = -at_zero.residual / at_zero.dresidual;
+              s                         = sign(delta);
+              current                   = problem.residual(delta, s);
+              response.local_iterations = 1;
+            }
+        }
+      else if (!(std::abs(at_zero.residual) <= tolerance))
+        {
+          s            = sign(at_zero.residual); // branch: one-sided at 0
+          current      = problem.residual(0., s);
+          double lower = -std::numeric_limits<double>::infinity();
+          double upper = std::numeric_limits<double>::infinity();
+          (s > 0 ? lower : upper) = 0.;
+          // Natural size of the increment (tau frozen), for bracket
+          // expansion.
+          const double reference_step =
+            std::abs(at_zero.residual) / (parameters.Es + parameters.mu / dt);
+          while (!(std::abs(current.residual) <= tolerance))
+            {
+              AssertThrow(response.local_iterations < max_iterations &&
+                            std::isfinite(current.residual),
+                          ExcBCSLocalSolveFailed(e1d_new,
+                                                 dt,
+                                                 std::abs(current.residual) /
+                                                   scale,
+                                                 response.local_iterations));
+
+              const double dR   = current.dresidual;
+              double       next = delta - current.residual / dR;
+              if (!(dR < 0.) || !(next > lower && next < upper))
+                {
+                  // Newton left the bracket (or R' >= 0): bisect, or expand
+                  // towards the side on which the root lies.
+                  if (std::isfinite(lower) && std::isfinite(upper))
+                    next = 0.5 * (lower + upper);
+                  else if (current.residual > 0.)
+                    next =
+                      delta + 2. * std::max(std::abs(delta), reference_step);
+                  else
+                    next =
+                      delta - 2. * std::max(std::abs(delta), reference_step);
+                }
+              const double step = next - delta;
+              delta             = next;
+              s                 = sign(delta);
+              current           = problem.residual(delta, s);
+              ++response.local_iterations;
+              if (current.residual > 0.)
+                lower = delta;
+              else if (current.residual < 0.)
+                upper = delta;
+              // The increment is resolved to round-off: nothing left to
+              // gain.
+              if (std::abs(step) <= 4. *
+                                      std::numeric_limits<double>::epsilon() *
+                                      std::abs(delta) &&
+                  std::abs(current.residual) <= 1e3 * tolerance)
+                break;
+            }
+        }
+
+      // Consistent tangent (T) by the implicit function theorem: with
+      // R = sigma_trial - sigma(v, e1D, sigma_trial), sigma_trial =
+      // Es (e1D - ec), g = d sigma/d sigma_trial, d ec/d e1D = -R_e/R_ec and
+      // d sigma/d e1D = Es (sigma_v/dt + sigma_e)/(Es (1 - g) + sigma_v/dt),
+      // free of cancellation when Es >> mu/dt.
+      const StepValues &k    = current.values;
+      const double      soft = k.dstress_dv / dt;
+      response.stress =
+        parameters.Es * (e1d_new - old.contractile_strain - delta);
+      response.dstress_dstrain =
+        parameters.Es * (soft + k.dstress_de) /
+        (parameters.Es * (1. - k.dstress_dtrial) + soft);
+      response.state.stiffness          = k.stiffness;
+      response.state.tension            = k.tension;
+      response.state.contractile_strain = old.contractile_strain + delta;
+      return response;
+    }
   } // namespace
 
 
@@ -294,6 +682,46 @@ namespace sarcomere
 
 
 
+  BCSState
+  BCSLaw::initial_state(const double stiffness,
+                        const double tension,
+                        const double fibre_strain) const
+  {
+    // (I1): dec/dt = 0, so sigma_1D = Es (e1D - ec) = tau_c.
+    BCSState state;
+    state.stiffness             = stiffness;
+    state.tension               = tension;
+    state.fibre_strain          = fibre_strain;
+    state.contractile_strain    = parameters.series_element ?
+                                    fibre_strain - tension / parameters.Es :
+                                    fibre_strain;
+    state.previous_fibre_strain = fibre_strain;
+    state.previous_time_step    = 0.;
+    return state;
+  }
+
+
+
+  double
+  BCSLaw::local_residual(const BCSState      &old,
+                         const double         e1d_new,
+                         const double         t_old,
+                         const double         t_new,
+                         const BCSActivation &activation,
+                         const double         contractile_strain) const
+  {
+    AssertThrow(t_new > t_old,
+                ExcMessage("BCS law: the time step must be > 0"));
+    const StepCommand command(
+      t_old, t_new, activation, parameters.katp, parameters.krs);
+    const LocalProblem problem(
+      parameters, scheme, old, e1d_new, command, t_new - t_old);
+    return problem.residual(contractile_strain - old.contractile_strain, 0.)
+      .residual;
+  }
+
+
+
   double
   BCSLaw::local_residual(const BCSState          &old,
                          const double             e1d_new,
@@ -302,9 +730,29 @@ namespace sarcomere
                          const double             contractile_strain) const
   {
     AssertThrow(dt > 0, ExcMessage("BCS law: the time step must be > 0"));
-    const LocalProblem problem(parameters, scheme, old, e1d_new, command, dt);
-    return problem.residual(contractile_strain - old.contractile_strain)
+    const StepCommand  step_command(command, dt);
+    const LocalProblem problem(
+      parameters, scheme, old, e1d_new, step_command, dt);
+    return problem.residual(contractile_strain - old.contractile_strain, 0.)
       .residual;
+  }
+
+
+
+  BCSResponse
+  BCSLaw::update(const BCSState      &old,
+                 const double         e1d_new,
+                 const double         t_old,
+                 const double         t_new,
+                 const BCSActivation &activation) const
+  {
+    AssertThrow(t_new > t_old,
+                ExcMessage("BCS law: the time step must be > 0"));
+    const double      dt = t_new - t_old;
+    const StepCommand command(
+      t_old, t_new, activation, parameters.katp, parameters.krs);
+    const LocalProblem problem(parameters, scheme, old, e1d_new, command, dt);
+    return solve(parameters, problem, old, e1d_new, dt);
   }
 
 
@@ -316,97 +764,9 @@ namespace sarcomere
                  const double             dt) const
   {
     AssertThrow(dt > 0, ExcMessage("BCS law: the time step must be > 0"));
-    const LocalProblem problem(parameters, scheme, old, e1d_new, command, dt);
-
-    BCSResponse response;
-    response.state.fibre_strain = e1d_new;
-
-    if (!parameters.series_element)
-      {
-        // (B4): rigid series element, ec = e1D, sigma = tau + mu v with the
-        // mean rate v = (e1D - e1D_n)/dt. No local solve.
-        const double   v = (e1d_new - old.fibre_strain) / dt;
-        const Kinetics k = problem.kinetics(v);
-        response.stress  = k.tension + parameters.mu * v;
-        response.dstress_dstrain =
-          (k.dtension_dv + sign(v) * k.dtension_ds + parameters.mu) / dt;
-        response.state.stiffness          = k.stiffness;
-        response.state.tension            = k.tension;
-        response.state.contractile_strain = e1d_new;
-        return response;
-      }
-
-    // Scalar equation R(ec) = 0 for ec = ec_n + delta. R is continuous and
-    // decreasing, smooth except at delta = 0 (the kink of |dec/dt|): the
-    // sign of R(ec_n) gives the branch (the sign of dec/dt), on which a
-    // Newton iteration safeguarded by a bracket [lower, upper] is run.
-    const ResidualValue at_zero = problem.residual(0.);
-    const double        tolerance =
-      relative_tolerance * problem.residual_scale(at_zero.kinetics.tension);
-    AssertThrow(std::isfinite(at_zero.residual) && std::isfinite(tolerance),
-                ExcBCSLocalSolveFailed(e1d_new, dt, at_zero.residual, 0));
-    double        delta   = 0.;
-    double        s       = 0.; // d|v|/dv at the current iterate
-    ResidualValue current = at_zero;
-    if (!(std::abs(at_zero.residual) <= tolerance))
-      {
-        s            = sign(at_zero.residual); // branch: one-sided at 0
-        double lower = -std::numeric_limits<double>::infinity();
-        double upper = std::numeric_limits<double>::infinity();
-        (s > 0 ? lower : upper) = 0.;
-        // Natural size of the increment (tau frozen), for bracket expansion.
-        const double reference_step =
-          std::abs(at_zero.residual) / (parameters.Es + parameters.mu / dt);
-        while (!(std::abs(current.residual) <= tolerance))
-          {
-            AssertThrow(response.local_iterations < max_iterations &&
-                          std::isfinite(current.residual),
-                        ExcBCSLocalSolveFailed(e1d_new,
-                                               dt,
-                                               std::abs(current.residual) /
-                                                 problem.residual_scale(
-                                                   at_zero.kinetics.tension),
-                                               response.local_iterations));
-
-            const double dR   = current.derivative(s);
-            double       next = delta - current.residual / dR;
-            if (!(dR < 0.) || !(next > lower && next < upper))
-              {
-                // Newton left the bracket (or R' >= 0): bisect, or expand
-                // towards the side on which the root lies.
-                if (std::isfinite(lower) && std::isfinite(upper))
-                  next = 0.5 * (lower + upper);
-                else if (current.residual > 0.)
-                  next = delta + 2. * std::max(std::abs(delta), reference_step);
-                else
-                  next = delta - 2. * std::max(std::abs(delta), reference_step);
-              }
-            const double step = next - delta;
-            delta             = next;
-            s                 = sign(delta);
-            current           = problem.residual(delta);
-            ++response.local_iterations;
-            if (current.residual > 0.)
-              lower = delta;
-            else if (current.residual < 0.)
-              upper = delta;
-            // The increment is resolved to round-off: nothing left to gain.
-            if (std::abs(step) <= 4. * std::numeric_limits<double>::epsilon() *
-                                    std::abs(delta) &&
-                std::abs(current.residual) <= 1e3 * tolerance)
-              break;
-          }
-      }
-
-    // Consistent tangent by the implicit function theorem: dR/de1D = Es, so
-    // d ec/d e1D = -Es / R' and d sigma/d e1D = Es (1 + Es / R') (T).
-    response.stress =
-      parameters.Es * (e1d_new - old.contractile_strain - delta);
-    response.dstress_dstrain =
-      parameters.Es * current.derivative_plus_Es(s) / current.derivative(s);
-    response.state.stiffness          = current.kinetics.stiffness;
-    response.state.tension            = current.kinetics.tension;
-    response.state.contractile_strain = old.contractile_strain + delta;
-    return response;
+    const StepCommand  step_command(command, dt);
+    const LocalProblem problem(
+      parameters, scheme, old, e1d_new, step_command, dt);
+    return solve(parameters, problem, old, e1d_new, dt);
   }
 } // namespace sarcomere

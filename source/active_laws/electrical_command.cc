@@ -126,8 +126,26 @@ namespace sarcomere
                                1. :
                                0.;
 
-    // Mean |u| and mean |u|_+ (MODEL.md §2, electrical command).
+    // Mean |u| and mean |u|_+, (E1) of doc/bcs_time_discretisation.md.
     return {depolarized_fraction * katp + (1. - depolarized_fraction) * krs,
             depolarized_fraction * katp};
+  }
+
+
+
+  ElectricalCommand
+  electrical_command(const double         t0,
+                     const double         t1,
+                     const BCSActivation &activation,
+                     const double         katp,
+                     const double         krs)
+  {
+    return electrical_command(t0,
+                              t1,
+                              activation.depolarization_time,
+                              activation.action_potential_duration,
+                              activation.heart_period,
+                              katp,
+                              krs);
   }
 } // namespace sarcomere

@@ -1,8 +1,8 @@
-// The Bestel-Clement-Sorine (BCS) sarcomere law at one quadrature point
-// (MODEL.md §2) and its implicit time discretisations (MODEL.md §3).
-// Equations (B1)-(B4), the step-averaged command (E1), the discrete schemes
-// (BE1)-(BE4), (MP1)-(MP4) and the tangent (T) are written out in
-// doc/bcs_time_discretisation.md.
+// The Bestel-Clement-Sorine (BCS) sarcomere law at one quadrature point and
+// its implicit time discretisations. The model (B1)-(B4) and the command (C1)
+// are stated in doc/bcs_time_discretisation.md §1, the step-averaged command
+// (E1) in §2, the schemes (BE1)-(BE4) and (MP1)-(MP6) in §3-§5, the tangent
+// (T) in §6 and the equilibrium initial state (I1) in §9.
 #ifndef sarcomere_active_laws_bcs_law_h
 #define sarcomere_active_laws_bcs_law_h
 
@@ -40,20 +40,27 @@ namespace sarcomere
   enum class BCSTimeScheme
   {
     backward_euler, // (BE1)-(BE4): first order, L-stable, kc >= 0
-    midpoint // (MP1)-(MP4): second order (sigma_1D: up to the viscous lag of
-             // doc §7), L-stable, kc >= 0
+    midpoint        // (MP1)-(MP6): second order in kc, tau_c and sigma_1D, also
+                    // with switches of u inside the step; L-stable, kc >= 0
   };
 
   /**
    * Committed state at one quadrature point at the end of an accepted step.
-   * The zero state (all members 0) is the rest state at e1D = 0.
+   * The zero state (all members 0) is the rest state at e1D = 0; any other
+   * initial state should come from BCSLaw::initial_state(). The caller
+   * stores it opaquely: only BCSLaw reads or writes the members.
    */
   struct BCSState
   {
     double stiffness          = 0; // kc
     double tension            = 0; // tau_c
     double contractile_strain = 0; // ec
-    double fibre_strain       = 0; // e1D at that time (used by midpoint)
+    double fibre_strain       = 0; // e1D at that time
+    // e1D at the start of the step that ended here, and the length of that
+    // step (0: no such step). The mid-point scheme interpolates e1D through
+    // the last three times, (MP5).
+    double previous_fibre_strain = 0;
+    double previous_time_step    = 0;
   };
 
   struct BCSResponse
@@ -95,11 +102,39 @@ namespace sarcomere
     BCSLaw(const BCSParameters &parameters, const BCSTimeScheme scheme);
 
     /**
-     * Advance from the committed state `old` over a step of length dt > 0 to
-     * the trial fibre strain e1d_new, with the electrical command averaged
-     * over the step. Pure function: it modifies nothing and may be called any
-     * number of times per step (Newton iterates, line-search probes).
-     * Throws ExcBCSLocalSolveFailed if the local solve fails.
+     * The state with active stiffness kc = stiffness >= 0 and tension
+     * tau_c = tension at fibre strain e1D = fibre_strain in which the
+     * Hill-Maxwell element is in equilibrium (dec/dt = 0, sigma_1D = tau_c):
+     * ec = e1D - tau_c/Es, or ec = e1D with a rigid series element, (I1).
+     */
+    BCSState
+    initial_state(const double stiffness,
+                  const double tension,
+                  const double fibre_strain) const;
+
+    /**
+     * Advance from the committed state `old` at t_old to the trial fibre
+     * strain e1d_new at t_new > t_old, with the command (C1) of the point's
+     * activation; the switches of u inside [t_old, t_new] are treated
+     * exactly (doc §2). Valid for all t (before Td: u = -krs), continuous in
+     * Td, APD, t_old and t_new. Pure function: it modifies nothing, allocates
+     * nothing and may be called any number of times per step (Newton
+     * iterates, line-search probes). Throws ExcBCSLocalSolveFailed if the
+     * local solve fails, ExcMessage if t_new <= t_old.
+     */
+    BCSResponse
+    update(const BCSState      &old,
+           const double         e1d_new,
+           const double         t_old,
+           const double         t_new,
+           const BCSActivation &activation) const;
+
+    /**
+     * The same over a step of length dt > 0 with the command known only by
+     * its averages over the step (E1): the whole step is one segment of
+     * constant u = the averages. Equal to the update above for backward
+     * Euler; for the mid-point scheme it loses the exact treatment of the
+     * switches (kept for comparisons and tests).
      */
     BCSResponse
     update(const BCSState          &old,
@@ -109,10 +144,18 @@ namespace sarcomere
 
     /**
      * The residual R(ec) of the scalar equation that update() solves for
-     * the contractile strain ec at t_{n+1} ((BE4) or (MP4), in stress
+     * the contractile strain ec at t_{n+1} ((BE4) or (MP6), in stress
      * units; continuous and decreasing in ec). Only meaningful with a series
      * element; exposed for verification.
      */
+    double
+    local_residual(const BCSState      &old,
+                   const double         e1d_new,
+                   const double         t_old,
+                   const double         t_new,
+                   const BCSActivation &activation,
+                   const double         contractile_strain) const;
+
     double
     local_residual(const BCSState          &old,
                    const double             e1d_new,

@@ -1,10 +1,23 @@
-// Electrical command u(t) of the Bestel-Clement-Sorine law (MODEL.md §2),
-// averaged exactly over a time step: (E1) of doc/bcs_time_discretisation.md.
+// Electrical command u(t) of the Bestel-Clement-Sorine law, (C1) of
+// doc/bcs_time_discretisation.md §1, and its exact averages over a time step,
+// (E1) of §2.
 #ifndef sarcomere_active_laws_electrical_command_h
 #define sarcomere_active_laws_electrical_command_h
 
 namespace sarcomere
 {
+  /**
+   * The activation of one quadrature point: the command (C1) switches to
+   * u = +katp at t = Td + k hp and back to u = -krs at t = Td + k hp + APD,
+   * k = 0, 1, ... (u = -krs before Td). Td and APD vary in space.
+   */
+  struct BCSActivation
+  {
+    double depolarization_time;       // Td [time]
+    double action_potential_duration; // APD, in [0, hp] [time]
+    double heart_period;              // hp > 0 [time]
+  };
+
   /**
    * The electrical command averaged over a time step [t0, t1]:
    * abs_u = (1/dt) \int |u| dt and pos_u = (1/dt) \int |u|_+ dt. u(t) is
@@ -27,7 +40,8 @@ namespace sarcomere
                    const double heart_period);
 
   /**
-   * Whether the point is depolarised at time t (MODEL.md §2):
+   * Whether the point is depolarised at time t ((C1) of
+   * doc/bcs_time_discretisation.md):
    * t >= Td and ((t - Td) mod hp) < APD, i.e. u(t) = +katp.
    */
   bool
@@ -37,8 +51,7 @@ namespace sarcomere
                  const double heart_period);
 
   /**
-   * Exact averages of |u| and |u|_+ over [t0, t1] for the command of
-   * MODEL.md §2:
+   * Exact averages of |u| and |u|_+ over [t0, t1] for the command (C1):
    *   u(t) = +katp  if t >= Td and ((t - Td) mod hp) < APD,
    *   u(t) = -krs   otherwise (in particular for t < Td: at rest).
    * Steps that straddle a depolarisation, a repolarisation or several beats
@@ -54,6 +67,16 @@ namespace sarcomere
                      const double heart_period,
                      const double katp,
                      const double krs);
+
+  /**
+   * The same with the activation of the point.
+   */
+  ElectricalCommand
+  electrical_command(const double         t0,
+                     const double         t1,
+                     const BCSActivation &activation,
+                     const double         katp,
+                     const double         krs);
 } // namespace sarcomere
 
 #endif
