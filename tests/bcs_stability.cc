@@ -1,10 +1,10 @@
 // Stability of the implicit BCS schemes (doc/bcs_time_discretisation.md
-// §3-§5): two heart beats with
-// dt = 1 ms >> mu/Es (dt Es/mu = 43 for Es = 3e6 Pa, 1429 for Es = 1e8 Pa),
-// steps with large katp dt, and a quick release that makes alpha |dec/dt| dt
-// large. Prints max |sigma_1D| / sigma0, min kc and whether everything stays
-// finite with kc >= 0; then shows that the seed's explicit (forward Euler)
-// update blows up on the first case.
+// §3-§5), through update(old, e1D, t_n, t_{n+1}, activation): two heart
+// beats with dt = 1 ms and 10 ms >> mu/Es (dt Es/mu = 43 for Es = 3e6 Pa,
+// 1429 and 14286 for Es = 1e8 Pa), steps with large katp dt, and a quick
+// release that makes alpha |dec/dt| dt large. Prints max |sigma_1D| / sigma0,
+// min kc and whether everything stays finite with kc >= 0; then shows that the
+// seed's explicit (forward Euler) update blows up on the first case.
 #include <sarcomere/active_laws/bcs_law.h>
 
 #include "bcs_reference.h"
@@ -27,20 +27,18 @@ namespace
   void
   run(const Scenario &scenario, const BCSTimeScheme scheme)
   {
-    const BCSLaw law(scenario.parameters, scheme);
-    const auto  &p       = scenario.parameters;
-    const auto   n_steps = std::lround(scenario.t_end / scenario.dt);
-    BCSState     state;
-    double       max_stress = 0, min_stiffness = 0, max_stiffness = 0;
-    bool         finite = true;
+    const BCSLaw        law(scenario.parameters, scheme);
+    const auto         &p          = scenario.parameters;
+    const auto          n_steps    = std::lround(scenario.t_end / scenario.dt);
+    BCSState            state      = law.initial_state(0., 0., 0.);
+    const BCSActivation activation = {0.1, 0.3, 0.85};
+    double              max_stress = 0, min_stiffness = 0, max_stiffness = 0;
+    bool                finite = true;
     for (long n = 0; n < n_steps; ++n)
       {
         const double      t0 = n * scenario.dt, t1 = (n + 1) * scenario.dt;
         const BCSResponse r =
-          law.update(state,
-                     scenario.fibre_strain(t1),
-                     electrical_command(t0, t1, 0.1, 0.3, 0.85, p.katp, p.krs),
-                     scenario.dt);
+          law.update(state, scenario.fibre_strain(t1), t0, t1, activation);
         state  = r.state;
         finite = finite && std::isfinite(r.stress) &&
                  std::isfinite(r.dstress_dstrain) &&
@@ -123,6 +121,12 @@ main()
     {"Es = 1e8, dt = 1 ms, isometric", stiff, 1e-3, 1.7, isometric},
     {"Es = 3e6, dt = 1 ms, oscillating", typical, 1e-3, 1.7, oscillating},
     {"Es = 1e8, dt = 1 ms, oscillating", stiff, 1e-3, 1.7, oscillating},
+    {"Es = 1e8, dt = 10 ms (z = 14286), isometric",
+     stiff,
+     1e-2,
+     1.7,
+     isometric},
+    {"Es = 1e8, dt = 10 ms, oscillating", stiff, 1e-2, 1.7, oscillating},
     {"Es = 3e6, dt = 100 ms (katp dt = 3.5)", typical, 0.1, 1.7, oscillating},
     {"katp = krs = 1e4, dt = 1 ms (katp dt = 10)",
      fast_kinetics,
