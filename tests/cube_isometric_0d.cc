@@ -37,10 +37,8 @@ main()
       max_newton = std::max(max_newton, report.iterations);
 
       double stress_0d = 0;
-      if (t > 0.1)
         {
-          const BCSResponse r =
-            law.update(state, 0., electrical_command(t - dt, t, 0.1, 0.3, 0.85, p.katp, p.krs), dt);
+          const BCSResponse r = law.update(state, 0., t - dt, t, BCSActivation{0.1, 0.3, 0.85});
           state     = r.state;
           stress_0d = r.stress;
         }

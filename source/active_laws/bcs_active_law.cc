@@ -90,33 +90,40 @@ namespace sarcomere
     return {"active_stiffness",
             "active_tension",
             "contractile_strain",
-            "committed_fibre_strain"};
+            "fibre_strain_n",
+            "fibre_strain_n_minus_1",
+            "time_step_n_minus_1"};
   }
 
   BCSState
   BCSActiveLaw::to_state(const std::vector<double> &state)
   {
-    return BCSState{state[0], state[1], state[2], state[3]};
+    return BCSState{state[0], state[1], state[2], state[3], state[4], state[5]};
   }
 
   void
   BCSActiveLaw::from_state(const BCSState &s, std::vector<double> &state)
   {
-    state = {s.stiffness, s.tension, s.contractile_strain, s.fibre_strain};
+    state = {s.stiffness,
+             s.tension,
+             s.contractile_strain,
+             s.fibre_strain,
+             s.previous_fibre_strain,
+             s.previous_time_step};
   }
 
   void
   BCSActiveLaw::initialize(const ActivePoint   &point,
                            std::vector<double> &state) const
   {
-    BCSState s;
-    s.stiffness = initial_condition->value(point.position, 0);
-    s.tension   = initial_condition->value(point.position, 1);
-    AssertThrow(s.stiffness >= 0,
+    const double stiffness = initial_condition->value(point.position, 0);
+    const double tension   = initial_condition->value(point.position, 1);
+    AssertThrow(stiffness >= 0,
                 ExcMessage("Active law/BCS/Initial condition: the active "
                            "stiffness kc must be >= 0."));
-    // At rest in the reference configuration e1D = ec = 0.
-    from_state(s, state);
+    // The reference configuration, e1D = 0, with the Hill-Maxwell element
+    // in equilibrium: ec = -tau_c/Es, sigma1D = tau_c.
+    from_state(law->initial_state(stiffness, tension, 0.), state);
   }
 
   void
@@ -132,26 +139,16 @@ namespace sarcomere
                        const double               fibre_strain,
                        std::vector<double>       *trial) const
   {
-    const BCSState old = to_state(state);
-    // Before its first depolarisation a point with kc = tau_c = 0 carries
-    // no active stress, and its Maxwell branch is taken as relaxed.
-    if (t_new <= point.depolarization_time && old.stiffness == 0 &&
-        old.tension == 0)
-      {
-        if (trial)
-          from_state(BCSState{0., 0., fibre_strain, fibre_strain}, *trial);
-        return {0., 0.};
-      }
-    const BCSParameters    &p       = law->get_parameters();
-    const ElectricalCommand command = electrical_command(t_old,
-                                                         t_new,
-                                                         point.depolarization_time,
-                                                         point.action_potential_duration,
-                                                         point.heart_period,
-                                                         p.katp,
-                                                         p.krs);
+    // The law holds at all times, before the first depolarisation too
+    // (u = -krs there); it is continuous in Td.
     const BCSResponse response =
-      law->update(old, fibre_strain, command, t_new - t_old);
+      law->update(to_state(state),
+                  fibre_strain,
+                  t_old,
+                  t_new,
+                  BCSActivation{point.depolarization_time,
+                                point.action_potential_duration,
+                                point.heart_period});
     if (trial)
       from_state(response.state, *trial);
     return {response.stress, response.dstress_dstrain};

@@ -16,8 +16,9 @@ namespace sarcomere
   {
     field_names = {"fibre", "fibre", "fibre", "J", "fibre_strain", "fibre_stress",
                    "active_stress"};
-    for (const std::string &name : access.scene().active_law->state_names())
-      field_names.push_back(name);
+    const ActiveLaw &law = *access.scene().active_law;
+    for (unsigned int s = 0; s < law.n_output_states(); ++s)
+      field_names.push_back(law.state_names()[s]);
     if (access.discretisation().triangulation.all_reference_cells_are_simplex())
       cell_data_fe = std::make_unique<FESystem<3>>(FE_SimplexDGP<3>(0), field_names.size());
     else
@@ -71,8 +72,8 @@ namespace sarcomere
             average[4] += fibre_strain(F, fibre) * JxW;
             average[5] += fibre_cauchy_stress(F, response.P, fibre) * JxW;
             average[6] += point.active_stress * JxW;
-            for (unsigned int s = 0; s < point.state.size(); ++s)
-              average[7 + s] += point.state[s] * JxW;
+            for (unsigned int s = 7; s < field_names.size(); ++s)
+              average[s] += point.state[s - 7] * JxW;
             volume += JxW;
           }
         data_cell->get_dof_indices(cell_dofs);

@@ -62,6 +62,14 @@ namespace sarcomere
       return {};
     }
 
+    // How many of the state variables, from the first, are written to the
+    // output.
+    virtual unsigned int
+    n_output_states() const
+    {
+      return state_names().size();
+    }
+
     // The state at t = 0 at `point`.
     virtual void
     initialize(const ActivePoint &point, std::vector<double> &state) const

@@ -1,5 +1,6 @@
 // The Bestel-Clement-Sorine sarcomere law as an active law (`Active law/Type
-// = BCS`): the state (kc, tau_c, ec, e1D) at each quadrature point, advanced
+// = BCS`): the state (kc, tau_c, ec and the recent e1D) at each quadrature
+// point, advanced
 // by the implicit kernel BCSLaw (doc/bcs_time_discretisation.md).
 #ifndef sarcomere_active_laws_bcs_active_law_h
 #define sarcomere_active_laws_bcs_active_law_h
@@ -30,6 +31,14 @@ namespace sarcomere
 
     std::vector<std::string>
     state_names() const override;
+
+    // kc, tau_c and ec; the rest is the strain history of the mid-point
+    // scheme.
+    unsigned int
+    n_output_states() const override
+    {
+      return 3;
+    }
 
     void
     initialize(const ActivePoint   &point,
