@@ -35,6 +35,13 @@ target_link_libraries(sarcomere sarcomere_lib)
 target_compile_options(sarcomere PRIVATE -Wall -Wextra)
 deal_ii_setup_target(sarcomere)
 
+# The parameter reference, regenerated with every build of the executable;
+# the test parameter_reference checks that doc/parameters.md matches it.
+add_custom_command(TARGET sarcomere POST_BUILD
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/make_parameter_reference.sh
+          $<TARGET_FILE:sarcomere> ${CMAKE_BINARY_DIR}/parameters.md
+  COMMENT "Writing the parameter reference")
+
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(benchmarks)

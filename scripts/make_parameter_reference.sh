@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# Regenerates doc/parameters.md from `sarcomere --print-parameters`.
-#   scripts/make_parameter_reference.sh [build/sarcomere]
+# Writes the parameter reference (every entry of a scene with its default and
+# documentation) from `sarcomere --print-parameters`. The build writes it to
+# build/parameters.md and the test `parameter_reference` checks that
+# doc/parameters.md is the same; after changing an entry, run
+#   scripts/make_parameter_reference.sh build/sarcomere doc/parameters.md
 set -euo pipefail
-cd "$(dirname "$0")/.."
 exe=${1:-build/sarcomere}
+out=${2:-doc/parameters.md}
+tmp="$out.tmp.$$"
 {
   echo "# Parameter reference"
   echo
@@ -14,4 +18,5 @@ exe=${1:-build/sarcomere}
   echo '```'
   "$exe" --print-parameters
   echo '```'
-} > doc/parameters.md
+} > "$tmp"
+mv "$tmp" "$out"

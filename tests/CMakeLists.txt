@@ -6,3 +6,8 @@ include_directories(${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(SARCOMERE_EXECUTABLE="$<TARGET_FILE:sarcomere>"
                         SARCOMERE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_pickup_tests()
+
+# doc/parameters.md must be the reference the build writes.
+add_test(NAME parameter_reference
+         COMMAND ${CMAKE_COMMAND} -E compare_files
+                 ${CMAKE_BINARY_DIR}/parameters.md ${CMAKE_SOURCE_DIR}/doc/parameters.md)
