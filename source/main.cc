@@ -6,6 +6,7 @@
 #include <sarcomere/solver/solid.h>
 
 #include <iostream>
+#include <new>
 
 namespace
 {
@@ -28,6 +29,7 @@ main(int argc, char **argv)
   try
     {
       std::string              scene_file;
+      bool                     have_scene = false;
       std::vector<std::string> overrides;
       for (int i = 1; i < argc; ++i)
         {
@@ -56,13 +58,16 @@ main(int argc, char **argv)
             overrides.emplace_back(arg.substr(6));
           else if (!arg.empty() && arg[0] == '-')
             throw std::runtime_error("unknown option '" + arg + "'.\n" + usage);
-          else if (scene_file.empty())
-            scene_file = arg;
+          else if (!have_scene)
+            {
+              scene_file = arg;
+              have_scene = true;
+            }
           else
             throw std::runtime_error("more than one scene file given.\n" +
                                      std::string(usage));
         }
-      if (scene_file.empty())
+      if (!have_scene)
         {
           std::cerr << usage;
           return 2;
@@ -73,6 +78,16 @@ main(int argc, char **argv)
       Solid solid(scene);
       solid.setup();
       solid.run();
+    }
+  catch (const std::bad_alloc &)
+    {
+      std::cerr << "sarcomere: error: out of memory: the mesh or the linear "
+                   "solver needs more memory than this machine can give. "
+                   "Use a coarser mesh (Mesh/Subdivisions, Mesh/Global "
+                   "refinements, or a coarser Mesh/File name) or a lower "
+                   "Finite element/Polynomial degree."
+                << std::endl;
+      return 1;
     }
   catch (const std::exception &exc)
     {

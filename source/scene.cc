@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+
 #include <deal.II/base/utilities.h>
 
 #include <sarcomere/scene.h>
@@ -35,8 +36,15 @@ namespace sarcomere
     activation.parse_parameters(prm, directory);
     boundary_conditions.parse_parameters(prm);
     time.parse_parameters(prm);
+    boundary_conditions.check_times =
+      sample_times(time.end_time, time.time_step);
     nonlinear_solver.parse_parameters(prm);
     output.parse_parameters(prm);
+
+    // Refuse a generated mesh too large for the memory before anything is
+    // allocated (a Gmsh file is checked when it has been read).
+    mesh.finite_element_degree = finite_element.degree;
+    mesh.check_memory();
 
     AssertThrow(materials.incompressibility != Incompressibility::exact ||
                   finite_element.degree >= 2,
@@ -46,9 +54,17 @@ namespace sarcomere
   }
 
   void
-  Scene::read(const std::string &file, const std::vector<std::string> &overrides)
+  Scene::read(const std::string              &file,
+              const std::vector<std::string> &overrides)
   {
+    AssertThrow(!file.empty(), ExcMessage("The scene file name is empty."));
     {
+      // An ifstream opens a directory without complaint and reads nothing
+      // from it: ask the file system first.
+      std::error_code code;
+      AssertThrow(!std::filesystem::is_directory(file, code),
+                  ExcMessage("The scene file " + file +
+                             " is a directory, not a .prm file."));
       std::ifstream in(file);
       AssertThrow(in.good(),
                   ExcMessage("Cannot open the scene file " + file + "."));
@@ -59,7 +75,9 @@ namespace sarcomere
     declare_parameters(prm);
     try
       {
-        prm.parse_input(file, "", /*skip_undefined=*/false,
+        prm.parse_input(file,
+                        "",
+                        /*skip_undefined=*/false,
                         /*assert_mandatory_entries_are_found=*/false);
       }
     catch (const ExceptionBase &exc)
@@ -71,11 +89,42 @@ namespace sarcomere
       {
         const auto equal = item.find('=');
         AssertThrow(equal != std::string::npos,
-                    ExcMessage("--set '" + item +
-                               "' is not of the form 'Subsection/Entry=value'."));
+                    ExcMessage(
+                      "--set '" + item +
+                      "' is not of the form 'Subsection/Entry=value'."));
         const std::string path  = Utilities::trim(item.substr(0, equal));
         const std::string value = Utilities::trim(item.substr(equal + 1));
-        const auto        parts = Utilities::split_string_list(path, '/');
+        // Split by hand: split_string_list drops a trailing empty part, so
+        // that 'Mesh/' would silently become the entry 'Mesh'.
+        std::vector<std::string> parts;
+        for (std::size_t begin = 0;;)
+          {
+            const auto slash = path.find('/', begin);
+            parts.push_back(Utilities::trim(path.substr(begin, slash - begin)));
+            if (slash == std::string::npos)
+              break;
+            begin = slash + 1;
+          }
+        AssertThrow(!path.empty(),
+                    ExcMessage("--set '" + item +
+                               "' names no entry: it must be of the form "
+                               "'Subsection/Entry=value'."));
+        for (const std::string &part : parts)
+          AssertThrow(!part.empty(),
+                      ExcMessage("--set '" + item + "': '" + path +
+                                 "' has an empty subsection or entry name; "
+                                 "it must be of the form "
+                                 "'Subsection/Entry=value'."));
+        // enter_subsection() would create an unknown subsection: name it.
+        for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+          AssertThrow(
+            prm.subsection_path_exists({parts.begin(), parts.begin() + i + 1}),
+            ExcMessage("--set '" + item + "': there is no subsection '" + [&] {
+              std::string s;
+              for (unsigned int j = 0; j <= i; ++j)
+                s += (j == 0 ? "" : "/") + parts[j];
+              return s;
+            }() + "' (sarcomere --print-parameters lists them)."));
         try
           {
             for (unsigned int i = 0; i + 1 < parts.size(); ++i)
@@ -87,8 +136,8 @@ namespace sarcomere
         catch (const ExceptionBase &exc)
           {
             AssertThrow(false,
-                        ExcMessage("--set '" + item + "': " +
-                                   error_message(exc)));
+                        ExcMessage("--set '" + item +
+                                   "': " + error_message(exc)));
           }
       }
     try

@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+
 #include <deal.II/base/function_parser.h>
 
 #include <sarcomere/activation/activation.h>
@@ -94,6 +95,7 @@ namespace sarcomere
       }
     const auto function =
       make_function_parser<3>(expression, values_per_vertex, "x,y,z", entry);
+    check_finite(*function, vertex_points(triangulation), {}, entry);
     std::vector<double> values(values_per_vertex * n_vertices);
     const auto         &vertices = triangulation.get_vertices();
     for (unsigned int v = 0; v < n_vertices; ++v)

@@ -1,6 +1,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <sarcomere/boundary_conditions/boundary_conditions.h>
+#include <sarcomere/utilities/input.h>
 
 namespace sarcomere
 {
@@ -15,7 +16,8 @@ namespace sarcomere
         Patterns::List(Patterns::Anything(), 0, 1000, ";"),
         "Displacement constraints as 'id: components' pairs separated by "
         "';', e.g. '0: xyz; 2: x' holds boundary 0 in all directions and "
-        "boundary 2 in x.");
+        "boundary 2 in x. Each id may appear once: write '0: xy', not "
+        "'0: x; 0: y' (a repeated id is an error).");
       prm.declare_entry("Dirichlet displacement",
                         "0; 0; 0",
                         Patterns::Anything(),
@@ -56,8 +58,8 @@ namespace sarcomere
           catch (...)
             {}
           AssertThrow(id >= 0 && id < 255,
-                      ExcMessage("Boundary conditions/Dirichlet: '" +
-                                 parts[0] + "' is not a boundary id."));
+                      ExcMessage("Boundary conditions/Dirichlet: '" + parts[0] +
+                                 "' is not a boundary id."));
           std::array<bool, 3> mask = {{false, false, false}};
           for (const char c : parts[1])
             {
@@ -68,6 +70,16 @@ namespace sarcomere
                                      "z)."));
               mask[c - 'x'] = true;
             }
+          AssertThrow(!parts[1].empty(),
+                      ExcMessage("Boundary conditions/Dirichlet: '" + item +
+                                 "' names no components (x, y, z)."));
+          AssertThrow(dirichlet.count(id) == 0,
+                      ExcMessage("Boundary conditions/Dirichlet names boundary "
+                                 "id " +
+                                 std::to_string(id) +
+                                 " twice: give all its components in one "
+                                 "entry, e.g. '" +
+                                 std::to_string(id) + ": xyz'."));
           dirichlet[id] = mask;
         }
       dirichlet_displacement = prm.get("Dirichlet displacement");
@@ -84,7 +96,7 @@ namespace sarcomere
   BoundaryConditionParameters::check_against(
     const Triangulation<3> &triangulation) const
   {
-    const auto ids = triangulation.get_boundary_ids();
+    const auto ids   = triangulation.get_boundary_ids();
     const auto check = [&](const types::boundary_id id, const char *entry) {
       AssertThrow(std::find(ids.begin(), ids.end(), id) != ids.end(),
                   ExcMessage("Boundary conditions/" + std::string(entry) +
@@ -93,8 +105,8 @@ namespace sarcomere
                              [&] {
                                std::string s;
                                for (const auto i : ids)
-                                 s += (s.empty() ? "" : ", ") +
-                                      std::to_string(i);
+                                 s +=
+                                   (s.empty() ? "" : ", ") + std::to_string(i);
                                return s;
                              }() +
                              ")."));
@@ -103,6 +115,29 @@ namespace sarcomere
       check(id, "Dirichlet");
     for (const auto id : pressure_ids)
       check(id, "Pressure boundary ids");
+
+    // The expressions, where they act: u_D on each Dirichlet boundary (in
+    // all components: the solver evaluates the whole vector, and a NaN in
+    // a free component spoils the constrained ones too), p on the pressure
+    // boundaries.
+    const auto u_D =
+      make_function_parser<3>(dirichlet_displacement,
+                              3,
+                              "x,y,z,t",
+                              "Boundary conditions/Dirichlet displacement");
+    for (const auto &[id, mask] : dirichlet)
+      check_finite(
+        *u_D,
+        boundary_vertex_points(triangulation, {id}),
+        check_times,
+        "Boundary conditions/Dirichlet displacement (on boundary id " +
+          std::to_string(id) + ")");
+    if (!pressure_ids.empty())
+      check_finite(*make_function_parser<3>(
+                     pressure, 1, "x,y,z,t", "Boundary conditions/Pressure"),
+                   boundary_vertex_points(triangulation, pressure_ids),
+                   check_times,
+                   "Boundary conditions/Pressure");
   }
 
   FollowerPressureResponse
@@ -111,8 +146,8 @@ namespace sarcomere
                     const Tensor<1, 3> &normal,
                     const bool          tangent)
   {
-    const double       J       = determinant(F);
-    const Tensor<2, 3> F_inv_T = transpose(invert(F));
+    const double             J       = determinant(F);
+    const Tensor<2, 3>       F_inv_T = transpose(invert(F));
     FollowerPressureResponse response;
     response.traction = pressure * J * (F_inv_T * normal);
     if (tangent)

@@ -4,6 +4,9 @@
 #include <sarcomere/fibres/fibres.h>
 #include <sarcomere/utilities/input.h>
 
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace sarcomere
@@ -54,19 +57,21 @@ namespace sarcomere
   }
 
   void
-  FibreParameters::parse_parameters(ParameterHandler &prm, const std::string &scene_directory)
+  FibreParameters::parse_parameters(ParameterHandler  &prm,
+                                    const std::string &scene_directory)
   {
     prm.enter_subsection("Fibres");
     source    = prm.get("Source");
     direction = prm.get("Direction");
     file      = prm.get("File name");
     AssertThrow(source != "file" || !file.empty(),
-                ExcMessage("Fibres/File name is required with Fibres/Source = file."));
+                ExcMessage(
+                  "Fibres/File name is required with Fibres/Source = file."));
     if (!file.empty())
       file = resolve_path(scene_directory, file);
     helix_endo = prm.get_double("Helix angle endocardium");
     helix_epi  = prm.get_double("Helix angle epicardium");
-    per_cell = prm.get("File data") == "per cell";
+    per_cell   = prm.get("File data") == "per cell";
     prm.leave_subsection();
   }
 
@@ -80,32 +85,84 @@ namespace sarcomere
       return;
     if (parameters.source == "expression")
       {
-        expression = make_function_parser<3>(parameters.direction, 3, "x,y,z", "Fibres/Direction");
+        expression = make_function_parser<3>(parameters.direction,
+                                             3,
+                                             "x,y,z",
+                                             "Fibres/Direction");
+        check_finite(*expression,
+                     vertex_points(triangulation),
+                     {},
+                     "Fibres/Direction");
         return;
       }
-    const std::vector<double> values = read_numbers(parameters.file, "Fibres/File name");
-    const unsigned int        n =
-      parameters.per_cell ? triangulation.n_active_cells() : triangulation.n_vertices();
+    const std::vector<double> values =
+      read_numbers(parameters.file, "Fibres/File name");
+    const unsigned int n = parameters.per_cell ?
+                             triangulation.n_active_cells() :
+                             triangulation.n_vertices();
     AssertThrow(values.size() == 3 * n,
                 ExcMessage("Fibres/File name " + parameters.file + " holds " +
                            std::to_string(values.size()) + " numbers, but " +
                            std::to_string(3 * n) + " are needed (3 per " +
                            (parameters.per_cell ? "cell" : "vertex") + ", " +
-                           std::to_string(n) + (parameters.per_cell ? " cells" : " vertices") +
+                           std::to_string(n) +
+                           (parameters.per_cell ? " cells" : " vertices") +
                            ")."));
+    // read_numbers() refuses numbers that are not finite.
     data.resize(n);
     for (unsigned int i = 0; i < n; ++i)
       for (unsigned int d = 0; d < 3; ++d)
         data[i][d] = values[3 * i + d];
+    if (parameters.per_cell)
+      for (unsigned int i = 0; i < n; ++i)
+        AssertThrow(data[i].norm_square() > 0,
+                    ExcMessage("The fibres of " + parameters.file +
+                               " (Fibres/File name) have zero length in cell " +
+                               std::to_string(i) + " (numbers " +
+                               std::to_string(3 * i + 1) + " to " +
+                               std::to_string(3 * i + 3) + " of the file)."));
   }
 
+  namespace
+  {
+    // The largest absolute component of `f`.
+    double
+    max_component(const Tensor<1, 3> &f)
+    {
+      return std::max({std::abs(f[0]), std::abs(f[1]), std::abs(f[2])});
+    }
+  } // namespace
+
   void
-  FibreField::at_quadrature_points(const typename Triangulation<3>::active_cell_iterator &cell,
-                                   const FEValues<3>         &linear_values,
-                                   std::vector<Tensor<1, 3>> &fibres) const
+  FibreField::at_quadrature_points(
+    const typename Triangulation<3>::active_cell_iterator &cell,
+    const FEValues<3>                                     &linear_values,
+    std::vector<Tensor<1, 3>>                             &fibres) const
   {
     const unsigned int n_q = linear_values.n_quadrature_points;
     fibres.resize(n_q);
+    const bool interpolated =
+      parameters.source == "file" && !parameters.per_cell;
+    // Per-vertex vectors are interpolated after division by the largest
+    // component on the cell: the directions are the same, and neither the
+    // sum nor the norm below can overflow. A length below 1e-12 of that
+    // scale is then a cancellation, not a direction.
+    double vertex_scale = 1;
+    if (interpolated)
+      {
+        vertex_scale = 0;
+        for (const unsigned int v : cell->vertex_indices())
+          vertex_scale =
+            std::max(vertex_scale, max_component(data[cell->vertex_index(v)]));
+      }
+    const auto where = [&](const unsigned int q) {
+      std::ostringstream point;
+      point << std::setprecision(6) << linear_values.quadrature_point(q);
+      return (parameters.source == "file" ?
+                "The fibres of " + parameters.file + " (Fibres/File name)" :
+                "Fibres/" + std::string(expression ? "Direction" : "Source")) +
+             " at the point (" + point.str() + ")";
+    };
     for (unsigned int q = 0; q < n_q; ++q)
       {
         Tensor<1, 3> f;
@@ -119,21 +176,23 @@ namespace sarcomere
             f[d] = expression->value(linear_values.quadrature_point(q), d);
         else if (parameters.per_cell)
           f = data[cell->active_cell_index()];
-        else
+        else if (vertex_scale > 0)
           for (const unsigned int v : cell->vertex_indices())
-            f += linear_values.shape_value(v, q) * data[cell->vertex_index(v)];
-        const double norm = f.norm();
-        if (!(norm > 1e-12))
-          {
-            std::ostringstream where;
-            where << linear_values.quadrature_point(q);
-            AssertThrow(false,
-                        ExcMessage((parameters.source == "file" ?
-                                      "The fibres of " + parameters.file :
-                                      "Fibres/" + std::string(expression ? "Direction" : "Source")) +
-                                   " have zero length at the point (" + where.str() + ")."));
-          }
-        fibres[q] = f / norm;
+            f += linear_values.shape_value(v, q) *
+                 (data[cell->vertex_index(v)] / vertex_scale);
+        // Normalise in two steps, by the largest component first, so that
+        // large finite vectors (1e300) do not overflow to an infinite norm.
+        const double scale = max_component(f);
+        AssertThrow(std::isfinite(scale),
+                    ExcMessage(where(q) + " are not finite: (" + [&] {
+                      std::ostringstream out;
+                      out << f;
+                      return out.str();
+                    }() + ")."));
+        AssertThrow(scale > (interpolated ? 1e-12 : 0.),
+                    ExcMessage(where(q) + " have zero length."));
+        const Tensor<1, 3> g = f / scale;
+        fibres[q]            = g / g.norm();
       }
   }
 } // namespace sarcomere

@@ -1,4 +1,11 @@
 #include <deal.II/base/exceptions.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_simplex_p.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_fe.h>
+#include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
@@ -6,8 +13,13 @@
 #include <sarcomere/mesh/mesh.h>
 #include <sarcomere/utilities/input.h>
 
+#include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <memory>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace sarcomere
 {
@@ -18,7 +30,8 @@ namespace sarcomere
     {
       prm.declare_entry("Type",
                         "box",
-                        Patterns::Selection("box|box tetrahedra|gmsh|truncated ellipsoid"),
+                        Patterns::Selection(
+                          "box|box tetrahedra|gmsh|truncated ellipsoid"),
                         "box: hexahedra on [lower, upper corner]; box "
                         "tetrahedra: the same box, each hexahedron split into "
                         "5 tetrahedra; gmsh: read File name (ASCII .msh 2.2 or "
@@ -92,8 +105,8 @@ namespace sarcomere
   {
     prm.enter_subsection("Mesh");
     {
-      type                  = prm.get("Type");
-      const auto lower      = Utilities::string_to_double(
+      type             = prm.get("Type");
+      const auto lower = Utilities::string_to_double(
         Utilities::split_string_list(prm.get("Lower corner")));
       const auto upper = Utilities::string_to_double(
         Utilities::split_string_list(prm.get("Upper corner")));
@@ -124,21 +137,26 @@ namespace sarcomere
       ellipsoid.epi_short  = epi[0];
       ellipsoid.epi_long   = epi[1];
       ellipsoid.base_z     = prm.get_double("Ellipsoid base z");
-      ellipsoid_transmural_cells    = prm.get_integer("Ellipsoid transmural cells");
-      ellipsoid_surface_refinements = prm.get_integer("Ellipsoid surface refinements");
+      ellipsoid_transmural_cells =
+        prm.get_integer("Ellipsoid transmural cells");
+      ellipsoid_surface_refinements =
+        prm.get_integer("Ellipsoid surface refinements");
       if (type == "truncated ellipsoid")
         {
           AssertThrow(ellipsoid.epi_short > ellipsoid.endo_short &&
                         ellipsoid.epi_long > ellipsoid.endo_long,
-                      ExcMessage("Mesh/Ellipsoid epicardial radii must exceed the "
-                                 "endocardial radii."));
+                      ExcMessage(
+                        "Mesh/Ellipsoid epicardial radii must exceed the "
+                        "endocardial radii."));
           AssertThrow(std::abs(ellipsoid.base_z) < ellipsoid.endo_long,
-                      ExcMessage("Mesh/Ellipsoid base z must cut the endocardium "
-                                 "(|z| < its long radius)."));
+                      ExcMessage(
+                        "Mesh/Ellipsoid base z must cut the endocardium "
+                        "(|z| < its long radius)."));
           AssertThrow(scaling == 1 && distortion == 0,
-                      ExcMessage("Mesh/Scaling and Mesh/Distortion would move the "
-                                 "ellipsoid off its exact surfaces: change the "
-                                 "Ellipsoid radii instead."));
+                      ExcMessage(
+                        "Mesh/Scaling and Mesh/Distortion would move the "
+                        "ellipsoid off its exact surfaces: change the "
+                        "Ellipsoid radii instead."));
         }
       AssertThrow(type != "gmsh" || !file_name.empty(),
                   ExcMessage("Mesh/File name is required with Mesh/Type = "
@@ -147,8 +165,178 @@ namespace sarcomere
     prm.leave_subsection();
   }
 
+  double
+  MeshParameters::estimated_cells() const
+  {
+    const double refined = std::pow(8., global_refinements);
+    if (type == "box" || type == "box tetrahedra")
+      return double(subdivisions[0]) * subdivisions[1] * subdivisions[2] *
+             (type == "box" ? 1 : 5) * refined;
+    if (type == "truncated ellipsoid")
+      return 5 * std::pow(4., ellipsoid_surface_refinements) *
+             ellipsoid_transmural_cells * refined;
+    return -1;
+  }
+
   namespace
   {
+    // The entries that set the size of a generated mesh, with their values.
+    std::string
+    size_entries(const MeshParameters &parameters)
+    {
+      std::string entries;
+      if (parameters.type == "truncated ellipsoid")
+        entries = "Mesh/Ellipsoid transmural cells = " +
+                  std::to_string(parameters.ellipsoid_transmural_cells) +
+                  ", Mesh/Ellipsoid surface refinements = " +
+                  std::to_string(parameters.ellipsoid_surface_refinements);
+      else
+        entries =
+          "Mesh/Subdivisions = " + std::to_string(parameters.subdivisions[0]) +
+          ", " + std::to_string(parameters.subdivisions[1]) + ", " +
+          std::to_string(parameters.subdivisions[2]);
+      return entries + " and Mesh/Global refinements = " +
+             std::to_string(parameters.global_refinements);
+    }
+
+  } // namespace
+
+  double
+  estimated_bytes_per_cell(const unsigned int degree, const bool simplex)
+  {
+    // Peak resident memory of one-step box runs (UMFPACK, deal.II 9.4,
+    // Release): Q1 hexahedra 0.49 GB for 4096 cells and 1.97 GB for 13824
+    // cells, i.e. 107 and 143 kB per cell after a 50 MB base; Q2/Q1
+    // hexahedra 0.62 GB for 512 cells, 1.1 MB per cell; Q2 without the
+    // pressure 0.9 MB per cell; tetrahedra, five per box cell over the same
+    // vertices, about a sixth of that per cell. The fill-in of the direct
+    // solver grows faster than the number of cells, so these per-cell
+    // figures, taken from small runs, are lower bounds for larger meshes:
+    // a mesh refused with them cannot fit.
+    const double hexahedron = degree >= 2 ? 0.8e6 : 1.0e5;
+    return simplex ? hexahedron / 6 : hexahedron;
+  }
+
+  double
+  physical_memory()
+  {
+    double memory =
+      double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+    // A container's limit (cgroup v2, then v1), if there is one and it is
+    // lower.
+    for (const char *file : {"/sys/fs/cgroup/memory.max",
+                             "/sys/fs/cgroup/memory/memory.limit_in_bytes"})
+      {
+        std::ifstream in(file);
+        double        limit = 0;
+        if (in >> limit && limit > 0 && limit < memory)
+          memory = limit;
+      }
+    return memory;
+  }
+
+  void
+  MeshParameters::check_memory(const double       n_cells,
+                               const bool         simplex,
+                               const std::string &what) const
+  {
+    if (finite_element_degree == 0)
+      return;
+    const double per_cell =
+      estimated_bytes_per_cell(finite_element_degree, simplex);
+    const double needed = n_cells * per_cell;
+    const double memory = physical_memory();
+    if (needed <= memory)
+      return;
+    std::ostringstream message;
+    message << std::setprecision(3) << what << " make " << n_cells
+            << (simplex ? " tetrahedra" : " hexahedra")
+            << ": a solve with Finite element/Polynomial degree = "
+            << finite_element_degree << " needs at least about "
+            << per_cell / 1e3 << " kB per cell, " << needed / 1e9
+            << " GB in all, but this machine has " << memory / 1e9
+            << " GB of memory. Use a coarser mesh.";
+    AssertThrow(false, ExcMessage(message.str()));
+  }
+
+  void
+  MeshParameters::check_memory() const
+  {
+    if (estimated_cells() >= 0)
+      check_memory(estimated_cells(),
+                   type == "box tetrahedra",
+                   size_entries(*this));
+  }
+
+  namespace
+  {
+    // Refuses a cell whose linear (Q1 or P1) map has a Jacobian determinant
+    // that is not positive at one of its vertices, Gauss points or its
+    // centre: the cell is inverted, twisted (a hexahedron with vertices out
+    // of order) or degenerate, and a solve on it is meaningless. `source`
+    // names the file or entry the cells come from, `numbering` how to find
+    // the cell there.
+    void
+    check_cells(const Triangulation<3> &triangulation,
+                const std::string      &source,
+                const std::string      &numbering)
+    {
+      if (triangulation.n_active_cells() == 0)
+        return;
+      const bool simplex = triangulation.all_reference_cells_are_simplex();
+      if (!simplex && !triangulation.all_reference_cells_are_hyper_cube())
+        return; // mixed meshes are refused elsewhere
+      std::unique_ptr<Mapping<3>>       mapping;
+      std::unique_ptr<FiniteElement<3>> fe;
+      std::vector<Point<3>>             points;
+      if (simplex)
+        {
+          mapping = std::make_unique<MappingFE<3>>(FE_SimplexP<3>(1));
+          fe      = std::make_unique<FE_SimplexP<3>>(1);
+          points  = {Point<3>(0.25, 0.25, 0.25)}; // the P1 map is affine
+        }
+      else
+        {
+          mapping = std::make_unique<MappingQ<3>>(1);
+          fe      = std::make_unique<FE_Q<3>>(1);
+          points  = QTrapezoid<3>().get_points();
+          const QGauss<3> gauss(2);
+          points.insert(points.end(),
+                        gauss.get_points().begin(),
+                        gauss.get_points().end());
+          points.emplace_back(0.5, 0.5, 0.5);
+        }
+      const Quadrature<3> quadrature(points,
+                                     std::vector<double>(points.size(), 1.));
+      FEValues<3>         values(*mapping, *fe, quadrature, update_jacobians);
+      for (const auto &cell : triangulation.active_cell_iterators())
+        {
+          values.reinit(cell);
+          const double h = cell->diameter();
+          for (unsigned int q = 0; q < points.size(); ++q)
+            {
+              const double det = determinant(Tensor<2, 3>(values.jacobian(q)));
+              if (det > 1e-12 * h * h * h)
+                continue;
+              std::ostringstream message;
+              message << std::setprecision(6) << source << ": cell "
+                      << cell->index() << numbering << " is "
+                      << (det < 0 ? "inverted or twisted" : "degenerate")
+                      << ": the Jacobian determinant of its "
+                      << (simplex ? "linear" : "trilinear") << " map is " << det
+                      << " at the reference point (" << points[q][0] << ", "
+                      << points[q][1] << ", " << points[q][2]
+                      << "), where it must be positive. Its vertices:";
+              for (const unsigned int v : cell->vertex_indices())
+                message << " (" << cell->vertex(v)[0] << ", "
+                        << cell->vertex(v)[1] << ", " << cell->vertex(v)[2]
+                        << ")";
+              message << ".";
+              AssertThrow(false, ExcMessage(message.str()));
+            }
+        }
+    }
+
     // A sanity check of a Gmsh file before deal.II's reader sees it: the
     // format header, and node and element counts that are integers the file
     // can hold (a corrupt count would make the reader allocate without
@@ -159,8 +347,10 @@ namespace sarcomere
       std::ifstream in(file);
       const auto    fail = [&](const std::string &what) {
         AssertThrow(false,
-                    ExcMessage("The mesh file " + file + " (Mesh/File name) is not a valid "
-                               "ASCII Gmsh file: " + what + "."));
+                    ExcMessage("The mesh file " + file +
+                               " (Mesh/File name) is not a valid "
+                                  "ASCII Gmsh file: " +
+                               what + "."));
       };
       in.seekg(0, std::ios::end);
       const double size = in.tellg();
@@ -209,7 +399,8 @@ namespace sarcomere
               numbers.push_back(value);
             }
           if (numbers.size() != (version < 3 ? 1u : 4u))
-            fail("the " + section + " header '" + Utilities::trim(line) + "' is malformed");
+            fail("the " + section + " header '" + Utilities::trim(line) +
+                 "' is malformed");
           const std::string end = "$End" + section.substr(1);
           if (!skip_to(end))
             fail("the " + section + " section is not closed by " + end);
@@ -221,6 +412,8 @@ namespace sarcomere
   make_mesh(const MeshParameters &parameters, Triangulation<3> &triangulation)
   {
     triangulation.clear();
+    const double refined = std::pow(8., parameters.global_refinements);
+    parameters.check_memory();
     if (parameters.type == "box")
       GridGenerator::subdivided_hyper_rectangle(triangulation,
                                                 parameters.subdivisions,
@@ -251,10 +444,15 @@ namespace sarcomere
               }
       }
     else if (parameters.type == "truncated ellipsoid")
-      make_truncated_ellipsoid(triangulation,
-                               parameters.ellipsoid,
-                               parameters.ellipsoid_transmural_cells,
-                               parameters.ellipsoid_surface_refinements);
+      {
+        make_truncated_ellipsoid(triangulation,
+                                 parameters.ellipsoid,
+                                 parameters.ellipsoid_transmural_cells,
+                                 parameters.ellipsoid_surface_refinements);
+        check_cells(triangulation,
+                    "The truncated ellipsoid of the Mesh subsection",
+                    "");
+      }
     else
       {
         std::ifstream in(parameters.file_name);
@@ -283,14 +481,32 @@ namespace sarcomere
                     ExcMessage("The mesh file " + parameters.file_name +
                                " mixes hexahedra and tetrahedra, which is not "
                                "supported."));
+        check_cells(
+          triangulation,
+          "The mesh file " + parameters.file_name + " (Mesh/File name)",
+          " (volume elements counted from 0 in the order of the file)");
+        parameters.check_memory(
+          triangulation.n_active_cells() * refined,
+          triangulation.all_reference_cells_are_simplex(),
+          "The " + std::to_string(triangulation.n_active_cells()) +
+            " cells of the mesh file " + parameters.file_name +
+            " (Mesh/File name) and Mesh/Global refinements = " +
+            std::to_string(parameters.global_refinements));
       }
     if (parameters.scaling != 1.0)
       GridTools::scale(parameters.scaling, triangulation);
     triangulation.refine_global(parameters.global_refinements);
     if (parameters.distortion > 0)
-      GridTools::distort_random(parameters.distortion,
-                                triangulation,
-                                /*keep_boundary=*/true,
-                                /*seed=*/42);
+      {
+        GridTools::distort_random(parameters.distortion,
+                                  triangulation,
+                                  /*keep_boundary=*/true,
+                                  /*seed=*/42);
+        check_cells(triangulation,
+                    "Mesh/Distortion = " +
+                      Utilities::to_string(parameters.distortion) +
+                      " distorts the mesh too much",
+                    " (active cells counted from 0)");
+      }
   }
 } // namespace sarcomere

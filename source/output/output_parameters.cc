@@ -1,7 +1,10 @@
 #include <deal.II/base/exceptions.h>
+
 #include <deal.II/base/utilities.h>
 
 #include <sarcomere/output/output_parameters.h>
+
+#include <cmath>
 
 namespace sarcomere
 {
@@ -94,14 +97,27 @@ namespace sarcomere
         AssertThrow(ok,
                     ExcMessage("Postprocessing/Points: '" + item +
                                "' is not of the form 'label: x, y, z'."));
+        for (unsigned int d = 0; d < 3; ++d)
+          AssertThrow(std::isfinite(x[d]),
+                      ExcMessage("Postprocessing/Points: the point '" +
+                                 parts[0] +
+                                 "' has a coordinate that is not "
+                                 "a finite number: '" +
+                                 item + "'."));
+        for (const auto &[label, point] : points)
+          AssertThrow(label != parts[0],
+                      ExcMessage("Postprocessing/Points: the label '" +
+                                 parts[0] +
+                                 "' is used twice (it names the "
+                                 "statistics.csv columns)."));
         points.emplace_back(parts[0], x);
       }
     cavity_ids.clear();
-    for (const int id :
-         Utilities::string_to_int(Utilities::split_string_list(prm.get("Cavity boundary ids"))))
+    for (const int id : Utilities::string_to_int(
+           Utilities::split_string_list(prm.get("Cavity boundary ids"))))
       cavity_ids.push_back(id);
-    const auto base =
-      Utilities::string_to_double(Utilities::split_string_list(prm.get("Cavity base point")));
+    const auto base = Utilities::string_to_double(
+      Utilities::split_string_list(prm.get("Cavity base point")));
     cavity_base_point = Point<3>(base[0], base[1], base[2]);
     prm.leave_subsection();
   }

@@ -32,8 +32,9 @@ namespace sarcomere
   // Values at the vertices of `triangulation`: the expression evaluated at
   // each vertex, or, if `file` is not empty, the numbers of that text file
   // (whitespace separated, '#' starts a comment) in vertex order. A file
-  // whose length differs from the number of vertices is an error naming
-  // `entry` and the file.
+  // whose length differs from the number of vertices, or an expression that
+  // is not finite at a vertex, is an error naming `entry` (and the file or
+  // the vertex).
   std::vector<double>
   vertex_field(const Triangulation<3> &triangulation,
                const std::string      &expression,

@@ -15,6 +15,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace sarcomere
 {
@@ -24,16 +25,25 @@ namespace sarcomere
   {
     // Boundary id -> which displacement components are prescribed.
     std::map<types::boundary_id, std::array<bool, 3>> dirichlet;
-    std::string                 dirichlet_displacement; // u_D(x, y, z, t)
+    std::string                  dirichlet_displacement; // u_D(x, y, z, t)
     std::set<types::boundary_id> pressure_ids;
-    std::string                 pressure;               // p(x, y, z, t)
+    std::string                  pressure; // p(x, y, z, t)
 
     static void
     declare_parameters(ParameterHandler &prm);
     void
     parse_parameters(ParameterHandler &prm);
 
-    // Every id named above must exist on the mesh.
+    // Times at which check_against() evaluates the expressions (e.g.
+    // sample_times() of the Time subsection); set by the scene. Empty: the
+    // expressions are evaluated at t = 0 only.
+    std::vector<double> check_times;
+
+    // Every id named above must exist on the mesh, and the expressions must
+    // be finite where they act, at every time of check_times: the Dirichlet
+    // displacement (all components) at the vertices of each Dirichlet
+    // boundary, the pressure at the vertices of the pressure
+    // boundaries. The error names the entry (and the point and time).
     void
     check_against(const Triangulation<3> &triangulation) const;
   };
@@ -45,8 +55,8 @@ namespace sarcomere
   //   d(cof F)_iI / dF_kK = J (F^-T_iI F^-T_kK - F^-T_iK F^-T_kI).
   struct FollowerPressureResponse
   {
-    Tensor<1, 3> traction;         // p cof(F) N
-    Tensor<3, 3> dtraction_dF;     // d traction_i / dF_kK
+    Tensor<1, 3> traction;     // p cof(F) N
+    Tensor<3, 3> dtraction_dF; // d traction_i / dF_kK
   };
 
   FollowerPressureResponse

@@ -25,7 +25,7 @@ namespace sarcomere
     std::string source;    // expression | file | ellipsoid helix
     std::string direction; // three expressions of x, y, z separated by ';'
     std::string file;      // vectors from this file, absolute
-    bool        per_cell;  // the file holds one vector per cell, else per vertex
+    bool        per_cell; // the file holds one vector per cell, else per vertex
     double      helix_endo; // helix angle at the endocardium [degrees]
     double      helix_epi;  // helix angle at the epicardium [degrees]
 
@@ -38,19 +38,23 @@ namespace sarcomere
   class FibreField
   {
   public:
-    // `ellipsoid` defines the transmural coordinate of the helix rule.
+    // `ellipsoid` defines the transmural coordinate of the helix rule. A
+    // Direction expression that is not finite at a vertex, and a zero
+    // vector of a per-cell file, are errors naming the entry or file and
+    // the vertex or cell.
     FibreField(const FibreParameters    &parameters,
                const Triangulation<3>   &triangulation,
                const TruncatedEllipsoid &ellipsoid);
 
     // Unit fibres at the quadrature points of `cell`. `linear_values` holds
     // the values of the linear Lagrange element (Q1 or P1) on this cell at
-    // these points; it interpolates per-vertex data. A zero-length fibre is
-    // an error naming the point and the entry or file.
+    // these points; it interpolates per-vertex data. A zero-length or
+    // non-finite fibre is an error naming the point and the entry or file.
     void
-    at_quadrature_points(const typename Triangulation<3>::active_cell_iterator &cell,
-                         const FEValues<3>         &linear_values,
-                         std::vector<Tensor<1, 3>> &fibres) const;
+    at_quadrature_points(
+      const typename Triangulation<3>::active_cell_iterator &cell,
+      const FEValues<3>                                     &linear_values,
+      std::vector<Tensor<1, 3>>                             &fibres) const;
 
   private:
     const FibreParameters              parameters;

@@ -17,17 +17,40 @@ namespace sarcomere
 
   struct MeshParameters
   {
-    std::string               type; // box | box tetrahedra | gmsh | truncated ellipsoid
-    Point<3>                  lower_corner;  // box
-    Point<3>                  upper_corner;  // box
-    std::vector<unsigned int> subdivisions;  // box, per direction
-    std::string               file_name;     // gmsh, absolute after parsing
+    std::string type; // box | box tetrahedra | gmsh | truncated ellipsoid
+    Point<3>    lower_corner;               // box
+    Point<3>    upper_corner;               // box
+    std::vector<unsigned int> subdivisions; // box, per direction
+    std::string               file_name;    // gmsh, absolute after parsing
     unsigned int              global_refinements;
-    double                    distortion;    // random interior distortion
-    double                    scaling;       // applied to vertex coordinates
-    TruncatedEllipsoid        ellipsoid;     // truncated ellipsoid
+    double                    distortion; // random interior distortion
+    double                    scaling;    // applied to vertex coordinates
+    TruncatedEllipsoid        ellipsoid;  // truncated ellipsoid
     unsigned int              ellipsoid_transmural_cells;
     unsigned int              ellipsoid_surface_refinements;
+    // Finite element/Polynomial degree, for the memory estimate of
+    // check_memory(); 0 skips the check. Set by the scene.
+    unsigned int finite_element_degree = 0;
+
+    // The number of active cells the entries make (before the mesh is
+    // built), or -1 for a Gmsh file, whose cells are known after reading.
+    double
+    estimated_cells() const;
+
+    // Refuses a mesh of `n_cells` active cells (tetrahedra if `simplex`)
+    // whose solve cannot fit into the memory of this machine: n_cells times
+    // estimated_bytes_per_cell() above physical_memory(). The message names
+    // `what`, where the cells come from, e.g. "Mesh/Subdivisions = 10, 10,
+    // 10".
+    void
+    check_memory(const double       n_cells,
+                 const bool         simplex,
+                 const std::string &what) const;
+
+    // check_memory() for the cells of a generated mesh (estimated_cells()),
+    // naming the entries that set their number; nothing for a Gmsh file.
+    void
+    check_memory() const;
 
     static void
     declare_parameters(ParameterHandler &prm);
@@ -41,8 +64,25 @@ namespace sarcomere
   // Truncated ellipsoid: base 0, endocardium 1, epicardium 2
   // (doc/geometry.md), with manifolds that keep refined and quadratic cells
   // on the exact surfaces.
+  //
+  // Every cell must have a positive Jacobian determinant of its linear
+  // (Q1 or P1) map at its vertices and Gauss points: an inverted or twisted
+  // cell of a Gmsh file, of the ellipsoid or after Mesh/Distortion is an
+  // error naming the file or entry and the cell. A mesh too large for the
+  // memory of the machine (MeshParameters::check_memory()) is refused
+  // before it is refined.
   void
   make_mesh(const MeshParameters &parameters, Triangulation<3> &triangulation);
+
+  // A lower bound of the memory per active cell of a solve with UMFPACK
+  // [bytes]: `degree` 1 or 2, hexahedra or tetrahedra (`simplex`).
+  double
+  estimated_bytes_per_cell(const unsigned int degree, const bool simplex);
+
+  // The memory this process may use [bytes]: the physical memory, or the
+  // control group's limit if lower.
+  double
+  physical_memory();
 } // namespace sarcomere
 
 #endif

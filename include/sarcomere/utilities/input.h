@@ -4,10 +4,14 @@
 #define sarcomere_utilities_input_h
 
 #include <deal.II/base/exceptions.h>
+
 #include <deal.II/base/function_parser.h>
+#include <deal.II/base/point.h>
+#include <deal.II/grid/tria.h>
 
 #include <exception>
 #include <memory>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +33,39 @@ namespace sarcomere
                        const unsigned int n_components,
                        const std::string &variables,
                        const std::string &entry);
+
+  // Evaluates `function` at every point of `points` and every time of
+  // `times` (the time is ignored by a function of x, y, z only) and throws
+  // a message naming `entry`, the component, the point and the time of the
+  // first value that is not finite (NaN or infinite). Only the components in
+  // `components` are checked, all if it is empty. The function's time is
+  // restored afterwards. If points times times exceeds 2 million
+  // evaluations, all points are checked at the first and the last time and
+  // all times at evenly strided points only.
+  void
+  check_finite(FunctionParser<3>               &function,
+               const std::vector<Point<3>>     &points,
+               const std::vector<double>       &times,
+               const std::string               &entry,
+               const std::vector<unsigned int> &components = {});
+
+  // Sample times for check_finite(): `n_samples` evenly spaced times from 0
+  // to `end_time` (both included), plus the points k * `time_step` of the
+  // time-step grid before `end_time` if there are at most 1000 of them.
+  std::vector<double>
+  sample_times(const double       end_time,
+               const double       time_step,
+               const unsigned int n_samples = 101);
+
+  // All vertices of `triangulation` (those used by a cell).
+  std::vector<Point<3>>
+  vertex_points(const Triangulation<3> &triangulation);
+
+  // The vertices of the boundary faces of `triangulation` whose boundary id
+  // is in `ids`.
+  std::vector<Point<3>>
+  boundary_vertex_points(const Triangulation<3>             &triangulation,
+                         const std::set<types::boundary_id> &ids);
 
   // The numbers of a text file ('#' starts a comment); an unreadable file or
   // a token that is not a finite number is an error naming `entry`.
