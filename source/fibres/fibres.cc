@@ -158,9 +158,12 @@ namespace sarcomere
     const auto where = [&](const unsigned int q) {
       std::ostringstream point;
       point << std::setprecision(6) << linear_values.quadrature_point(q);
-      return (parameters.source == "file" ?
-                "The fibres of " + parameters.file + " (Fibres/File name)" :
-                "Fibres/" + std::string(expression ? "Direction" : "Source")) +
+      return "The fibre of " +
+             (parameters.source == "file" ?
+                parameters.file + " (Fibres/File name)" :
+                "Fibres/" + std::string(expression ?
+                                          "Direction" :
+                                          "Source = " + parameters.source)) +
              " at the point (" + point.str() + ")";
     };
     for (unsigned int q = 0; q < n_q; ++q)
@@ -184,13 +187,13 @@ namespace sarcomere
         // large finite vectors (1e300) do not overflow to an infinite norm.
         const double scale = max_component(f);
         AssertThrow(std::isfinite(scale),
-                    ExcMessage(where(q) + " are not finite: (" + [&] {
+                    ExcMessage(where(q) + " is not finite: (" + [&] {
                       std::ostringstream out;
                       out << f;
                       return out.str();
                     }() + ")."));
         AssertThrow(scale > (interpolated ? 1e-12 : 0.),
-                    ExcMessage(where(q) + " have zero length."));
+                    ExcMessage(where(q) + " has zero length."));
         const Tensor<1, 3> g = f / scale;
         fibres[q]            = g / g.norm();
       }
