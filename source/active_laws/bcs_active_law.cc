@@ -1,6 +1,9 @@
 #include <sarcomere/active_laws/bcs_active_law.h>
 #include <sarcomere/utilities/input.h>
 
+#include <cmath>
+#include <sstream>
+
 namespace sarcomere
 {
   namespace
@@ -118,6 +121,15 @@ namespace sarcomere
   {
     const double stiffness = initial_condition->value(point.position, 0);
     const double tension   = initial_condition->value(point.position, 1);
+    if (!std::isfinite(stiffness) || !std::isfinite(tension))
+      {
+        std::ostringstream where;
+        where << point.position;
+        AssertThrow(false,
+                    ExcMessage("Active law/BCS/Initial condition is not finite "
+                               "at the quadrature point (" +
+                               where.str() + ")."));
+      }
     AssertThrow(stiffness >= 0,
                 ExcMessage("Active law/BCS/Initial condition: the active "
                            "stiffness kc must be >= 0."));

@@ -30,6 +30,13 @@ namespace sarcomere
                                           "Tension");
       }
 
+      void
+      check_inputs(const std::vector<Point<3>> &points,
+                   const std::vector<double>   &times) const override
+      {
+        check_finite(*tension, points, times, "Active law/prescribed tension/Tension");
+      }
+
       // The parser's time is set here, once per step, and never during the
       // parallel assembly.
       void

@@ -23,6 +23,9 @@ namespace sarcomere
   {
     discretisation.setup();
     solution.reinit(discretisation.dof_handler.n_dofs());
+    scene.active_law->check_inputs(
+      vertex_points(discretisation.triangulation),
+      sample_times(scene.time.end_time, scene.time.time_step));
     point_history.setup(scene, discretisation);
     assembler.set_step(0., scene.time.time_step);
     nonlinear_solver.setup();

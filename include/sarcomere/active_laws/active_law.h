@@ -78,6 +78,17 @@ namespace sarcomere
       (void)state;
     }
 
+    // Checks the law's expressions before anything is written: that they
+    // are finite at `points` (the mesh vertices) and `times` (samples up to
+    // the end time); an error names the entry.
+    virtual void
+    check_inputs(const std::vector<Point<3>> &points,
+                 const std::vector<double>   &times) const
+    {
+      (void)points;
+      (void)times;
+    }
+
     // Called once per step, on one thread, before any stress(): the step
     // goes from the accepted time t_old to t_new.
     virtual void
