@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 action=${1:-run}
 
-packages=(cmake make g++ perl ccache numdiff libdeal.ii-dev)
+packages=(cmake make g++ perl ccache numdiff clang-format libdeal.ii-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
