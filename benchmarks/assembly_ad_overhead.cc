@@ -19,13 +19,15 @@ namespace
 {
   struct Timing
   {
-    double jacobian;
-    double residual;
+    double       jacobian;
+    double       residual;
     unsigned int cells, dofs;
   };
 
   Timing
-  time_assembly(const std::string &file, const std::string &tangent, const unsigned int repetitions)
+  time_assembly(const std::string &file,
+                const std::string &tangent,
+                const unsigned int repetitions)
   {
     Scene scene;
     scene.read(file, {"Materials/neo-Hooke/Tangent=" + tangent});
@@ -38,7 +40,10 @@ namespace
     Vector<double> residual;
     Timer          timer;
     for (unsigned int i = 0; i < repetitions; ++i)
-      solid.assemble(solid.get_solution(), 1.0, &residual, &solid.get_system_matrix());
+      solid.assemble(solid.get_solution(),
+                     1.0,
+                     &residual,
+                     &solid.get_system_matrix());
     const double jacobian = timer.wall_time() / repetitions;
     timer.restart();
     for (unsigned int i = 0; i < repetitions; ++i)
@@ -60,21 +65,33 @@ main(int argc, char **argv)
   const std::string file = "assembly_ad_overhead.prm";
   {
     std::ofstream prm(file);
-    prm << "subsection Mesh\n set Subdivisions = " << n << ", " << n << ", " << n
-        << "\nend\nsubsection Finite element\n set Polynomial degree = " << degree
-        << "\nend\nsubsection Boundary conditions\n set Dirichlet = 0: xyz\nend\n"
-        << "subsection Output\n set Print timing = false\nend\n";
+    prm
+      << "subsection Mesh\n set Subdivisions = " << n << ", " << n << ", " << n
+      << "\nend\nsubsection Finite element\n set Polynomial degree = " << degree
+      << "\nend\nsubsection Boundary conditions\n set Dirichlet = 0: xyz\nend\n"
+      << "subsection Output\n set Print timing = false\nend\n";
   }
   const unsigned int repetitions = 5;
-  const Timing       ad   = time_assembly(file, "automatic differentiation", repetitions);
-  const Timing       hand = time_assembly(file, "hand-coded", repetitions);
+  const Timing       ad =
+    time_assembly(file, "automatic differentiation", repetitions);
+  const Timing hand = time_assembly(file, "hand-coded", repetitions);
   std::remove(file.c_str());
 
-  std::printf("neo-Hooke, Q%u hexahedra, %u cells, %u DoFs, 1 thread, mean of %u assemblies\n\n",
-              degree, ad.cells, ad.dofs, repetitions);
-  std::printf("| tangent | Jacobian + residual [ms] | residual only [ms] |\n|---|---|---|\n");
-  std::printf("| Sacado AD (SFad, 6 variables along C) | %.1f | %.1f |\n", 1e3 * ad.jacobian, 1e3 * ad.residual);
-  std::printf("| hand-coded | %.1f | %.1f |\n", 1e3 * hand.jacobian, 1e3 * hand.residual);
-  std::printf("| ratio AD / hand-coded | %.2f | %.2f |\n", ad.jacobian / hand.jacobian,
+  std::printf(
+    "neo-Hooke, Q%u hexahedra, %u cells, %u DoFs, 1 thread, mean of %u assemblies\n\n",
+    degree,
+    ad.cells,
+    ad.dofs,
+    repetitions);
+  std::printf(
+    "| tangent | Jacobian + residual [ms] | residual only [ms] |\n|---|---|---|\n");
+  std::printf("| Sacado AD (SFad, 6 variables along C) | %.1f | %.1f |\n",
+              1e3 * ad.jacobian,
+              1e3 * ad.residual);
+  std::printf("| hand-coded | %.1f | %.1f |\n",
+              1e3 * hand.jacobian,
+              1e3 * hand.residual);
+  std::printf("| ratio AD / hand-coded | %.2f | %.2f |\n",
+              ad.jacobian / hand.jacobian,
               ad.residual / hand.residual);
 }

@@ -155,14 +155,21 @@ main()
     "fibre file of the wrong length",
     good_scene,
     "--set Fibres/Source=file --set \"Fibres/File name=fibres_short.txt\"");
-  run_case("NaN in the prescribed tension",
+  run_case(
+    "NaN in the prescribed tension",
+    good_scene,
+    "--set \"Active law/Type=prescribed tension\" --set \"Active law/prescribed "
+    "tension/Tension=sqrt(0.6-t)\"");
+  run_case(
+    "NaN in the BCS initial condition",
+    good_scene,
+    "--set \"Active law/Type=BCS\" --set \"Active law/BCS/Initial condition=0; sqrt(x-5)\"");
+  run_case("time step that never reaches the end",
            good_scene,
-           "--set \"Active law/Type=prescribed tension\" --set \"Active law/prescribed "
-           "tension/Tension=sqrt(0.6-t)\"");
-  run_case("NaN in the BCS initial condition", good_scene,
-           "--set \"Active law/Type=BCS\" --set \"Active law/BCS/Initial condition=0; sqrt(x-5)\"");
-  run_case("time step that never reaches the end", good_scene, "--set \"Time/Time step=1e-300\"");
-  run_case("relative tolerance of one", good_scene, "--set \"Nonlinear solver/Relative tolerance=1\"");
+           "--set \"Time/Time step=1e-300\"");
+  run_case("relative tolerance of one",
+           good_scene,
+           "--set \"Nonlinear solver/Relative tolerance=1\"");
   run_case("unknown override", good_scene, "--set Mesh/Colour=red");
   run_case("override out of range", good_scene, "--set \"Time/Time step=-1\"");
   // Command line.
@@ -228,9 +235,10 @@ main()
   {
     // Large but finite fibres give the same results as their unit
     // direction, from an expression and from a per-vertex file.
-    const std::string tension = "--set \"Active law/Type=prescribed tension\" "
-                                "--set \"Active law/prescribed tension/Tension=0.05*t\" "
-                                "--set \"Output/Directory=results_fibres\" ";
+    const std::string tension =
+      "--set \"Active law/Type=prescribed tension\" "
+      "--set \"Active law/prescribed tension/Tension=0.05*t\" "
+      "--set \"Output/Directory=results_fibres\" ";
     std::vector<std::string> statistics;
     std::string              big, unit;
     for (unsigned int v = 0; v < 12; ++v)

@@ -1,8 +1,8 @@
 // electrical_command(): exact step averages of |u| and |u|+ for the command
-// (C1) ((E1) of doc/bcs_time_discretisation.md §2) for steps at rest, straddling a
-// depolarisation, a repolarisation, the next beat, several beats, and for
-// APD = hp, APD = 0 and t1 = t0, against averages of u(t) sampled at 10^6
-// points per step; and is_depolarized() at the switch times.
+// (C1) ((E1) of doc/bcs_time_discretisation.md §2) for steps at rest,
+// straddling a depolarisation, a repolarisation, the next beat, several beats,
+// and for APD = hp, APD = 0 and t1 = t0, against averages of u(t) sampled at
+// 10^6 points per step; and is_depolarized() at the switch times.
 #include <sarcomere/active_laws/electrical_command.h>
 
 #include "bcs_reference.h"

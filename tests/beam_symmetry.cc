@@ -20,7 +20,9 @@ main()
   LogInitializer log(2);
   Scene          scene;
   scene.read(std::string(SARCOMERE_SOURCE_DIR) + "/prm/beam_twitch.prm",
-             {"Time/End time=0.03", "Output/Write VTU=false", "Output/Print timing=false"});
+             {"Time/End time=0.03",
+              "Output/Write VTU=false",
+              "Output/Print timing=false"});
   Solid solid(scene);
   solid.setup();
   double max_lateral = 0, max_axial = 0;
@@ -35,10 +37,12 @@ main()
       max_axial   = std::max(max_axial, std::abs(tip[0] - 0.01));
       if (n == 13 || n == 21 || n == 25)
         deallog << "t = " << n << " ms: lateral / axial tip motion "
-                << (lateral / std::abs(tip[0] - 0.01) < 1e-9 ? "< 1e-9" : "LARGE")
+                << (lateral / std::abs(tip[0] - 0.01) < 1e-9 ? "< 1e-9" :
+                                                               "LARGE")
                 << std::endl;
     }
-  deallog << "axial tip motion " << max_axial * 1e6 << " um; largest lateral / axial "
+  deallog << "axial tip motion " << max_axial * 1e6
+          << " um; largest lateral / axial "
           << (max_lateral / max_axial < 1e-9 ? "< 1e-9  (symmetric: yes)" :
                                                "  (symmetric: NO)")
           << std::endl;

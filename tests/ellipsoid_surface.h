@@ -16,7 +16,8 @@ namespace
   // To first order in the (round-off) residual: |g| / |grad g| for the
   // ellipsoids g = 0, |z - base_z| for the base.
   double
-  distance_from_surface(const dealii::Point<3> &x, const dealii::types::boundary_id id)
+  distance_from_surface(const dealii::Point<3>          &x,
+                        const dealii::types::boundary_id id)
   {
     using sarcomere::TruncatedEllipsoid;
     if (id == TruncatedEllipsoid::base_id)

@@ -18,8 +18,7 @@ main()
   LogInitializer log(2);
   Scene          scene;
   scene.read(std::string(SARCOMERE_SOURCE_DIR) + "/prm/land2015_problem1.prm",
-             {"Mesh/Subdivisions=10, 1, 1",
-              "Output/Print timing=false"});
+             {"Mesh/Subdivisions=10, 1, 1", "Output/Print timing=false"});
   // The strategy in effect after parsing (deal.II 9.4 re-sets it from the
   // KINSOL entries): plain Newton, the measured faster choice.
   deallog << "KINSOL strategy: "
@@ -33,16 +32,17 @@ main()
   for (const double t : {0.2, 0.4, 0.6, 0.8, 1.0})
     {
       const NewtonReport report = solid.solve_time_step(t);
-      deallog << "t = " << t << ": converged " << (report.converged ? "yes" : "NO")
-              << ", " << report.iterations << " iterations, residuals";
+      deallog << "t = " << t << ": converged "
+              << (report.converged ? "yes" : "NO") << ", " << report.iterations
+              << " iterations, residuals";
       for (const double r : report.residuals)
         deallog << ' ' << r;
       deallog << std::endl;
 
       // Orders from the iterations whose residual is above round-off
       // (1e-12 of the largest residual of the step).
-      const auto  &r = report.residuals;
-      const double floor = 1e-12 * *std::max_element(r.begin(), r.end());
+      const auto  &r          = report.residuals;
+      const double floor      = 1e-12 * *std::max_element(r.begin(), r.end());
       double       last_order = 0;
       for (unsigned int k = 1; k + 1 < r.size(); ++k)
         if (r[k + 1] > floor)

@@ -20,15 +20,16 @@ check(const std::string &name, const std::string &settings)
 {
   // F0 = [[1.1, 0.1, 0], [0, 0.95, 0.05], [0.02, 0, 1.05]]: det > 0, not
   // symmetric, with shear.
-  write_file("scene.prm",
-             "subsection Mesh\n set Subdivisions = 3, 3, 3\n set Distortion = 0.25\n"
-             "end\n"
-             "subsection Boundary conditions\n set Dirichlet = 0: xyz; 1: xyz; 2: "
-             "xyz; 3: xyz; 4: xyz; 5: xyz\n set Dirichlet displacement = "
-             "t*(0.1*x + 0.1*y); t*(-0.05*y + 0.05*z); t*(0.02*x + 0.05*z)\nend\n"
-             "subsection Fibres\n set Direction = 1; 1; 0\nend\n"
-             "subsection Output\n set Print timing = false\nend\n" +
-               settings);
+  write_file(
+    "scene.prm",
+    "subsection Mesh\n set Subdivisions = 3, 3, 3\n set Distortion = 0.25\n"
+    "end\n"
+    "subsection Boundary conditions\n set Dirichlet = 0: xyz; 1: xyz; 2: "
+    "xyz; 3: xyz; 4: xyz; 5: xyz\n set Dirichlet displacement = "
+    "t*(0.1*x + 0.1*y); t*(-0.05*y + 0.05*z); t*(0.02*x + 0.05*z)\nend\n"
+    "subsection Fibres\n set Direction = 1; 1; 0\nend\n"
+    "subsection Output\n set Print timing = false\nend\n" +
+      settings);
   Scene scene;
   scene.read("scene.prm", {});
   Solid solid(scene);
@@ -51,14 +52,16 @@ check(const std::string &name, const std::string &settings)
 
   // Largest deviation of the displacement gradient from F0 - I at the
   // Gauss points of every cell.
-  const auto     &dof_handler = solid.get_dof_handler();
-  const QGauss<3> hex_quadrature(3);
+  const auto            &dof_handler = solid.get_dof_handler();
+  const QGauss<3>        hex_quadrature(3);
   const QGaussSimplex<3> tet_quadrature(3);
-  const bool simplex = dof_handler.get_triangulation().all_reference_cells_are_simplex();
-  FEValues<3> fe_values(solid.get_mapping(),
+  const bool             simplex =
+    dof_handler.get_triangulation().all_reference_cells_are_simplex();
+  FEValues<3>               fe_values(solid.get_mapping(),
                         dof_handler.get_fe(),
-                        simplex ? static_cast<const Quadrature<3> &>(tet_quadrature) :
-                                  static_cast<const Quadrature<3> &>(hex_quadrature),
+                        simplex ?
+                                        static_cast<const Quadrature<3> &>(tet_quadrature) :
+                                        static_cast<const Quadrature<3> &>(hex_quadrature),
                         update_gradients);
   std::vector<Tensor<2, 3>> grad_u(fe_values.n_quadrature_points);
   double                    error = 0;
@@ -79,13 +82,15 @@ check(const std::string &name, const std::string &settings)
 int
 main()
 {
-  LogInitializer log(2);
-  const std::string neo_hooke = "subsection Materials\n subsection neo-Hooke\n  set Lame lambda = 3\n end\nend\n";
+  LogInitializer    log(2);
+  const std::string neo_hooke =
+    "subsection Materials\n subsection neo-Hooke\n  set Lame lambda = 3\n end\nend\n";
   const std::string guccione =
     "subsection Materials\n set Passive law = Guccione\n set Incompressibility = "
     "penalty\n set Bulk modulus = 20\nend\n";
   const std::string tets = "subsection Mesh\n set Type = box tetrahedra\nend\n";
-  const std::string q1   = "subsection Finite element\n set Polynomial degree = 1\nend\n";
+  const std::string q1 =
+    "subsection Finite element\n set Polynomial degree = 1\nend\n";
   check("neo-Hooke Q1 hexahedra", neo_hooke + q1);
   check("neo-Hooke Q2 hexahedra", neo_hooke);
   check("neo-Hooke P1 tetrahedra", neo_hooke + q1 + tets);

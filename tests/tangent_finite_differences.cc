@@ -14,27 +14,30 @@
 using namespace sarcomere;
 
 void
-check(const std::string &name, const std::string &settings, const std::string &mesh =
+check(const std::string &name,
+      const std::string &settings,
+      const std::string &mesh =
         "subsection Mesh\n set Subdivisions = 2, 2, 1\n set Upper corner = "
         "2, 1, 0.5\n set Distortion = 0.2\nend\n"
         "subsection Boundary conditions\n set Dirichlet = 0: xyz\n"
         " set Pressure boundary ids = 4, 3\n set Pressure = 0.3\nend\n")
 {
-  write_file("scene.prm",
-             mesh +
-             "subsection Fibres\n set Direction = 1; 0.5*x; 0.2\nend\n"
-             "subsection Active law\n set Type = prescribed tension\n"
-             " subsection prescribed tension\n  set Tension = 0.5 + 0.2*y\n end\nend\n"
-             "subsection Output\n set Print timing = false\nend\n" +
-               settings);
+  write_file(
+    "scene.prm",
+    mesh +
+      "subsection Fibres\n set Direction = 1; 0.5*x; 0.2\nend\n"
+      "subsection Active law\n set Type = prescribed tension\n"
+      " subsection prescribed tension\n  set Tension = 0.5 + 0.2*y\n end\nend\n"
+      "subsection Output\n set Print timing = false\nend\n" +
+      settings);
   Scene scene;
   scene.read("scene.prm", {});
   Solid solid(scene);
   solid.setup();
 
   // A smooth, finite deformation (about 10% strain) as the linearisation point.
-  Vector<double> &u = solid.get_solution();
-  std::mt19937    rng(1);
+  Vector<double>                        &u = solid.get_solution();
+  std::mt19937                           rng(1);
   std::uniform_real_distribution<double> uniform(-1, 1);
   for (auto &value : u)
     value = 0.05 * uniform(rng);
@@ -50,7 +53,7 @@ check(const std::string &name, const std::string &settings, const std::string &m
   Vector<double> Kd(u.size());
   solid.get_system_matrix().vmult(Kd, direction);
 
-  const double   h = 1e-6;
+  const double   h    = 1e-6;
   Vector<double> plus = u, minus = u, r_plus, r_minus;
   plus.add(h, direction);
   minus.add(-h, direction);
@@ -63,13 +66,14 @@ check(const std::string &name, const std::string &settings, const std::string &m
   const double relative = fd.l2_norm() / Kd.l2_norm();
   deallog << name << ": DoFs " << u.size()
           << ", |K d - FD| / |K d| = " << relative
-          << (relative < 1e-6 ? "  (< 1e-6: yes)" : "  (< 1e-6: NO)") << std::endl;
+          << (relative < 1e-6 ? "  (< 1e-6: yes)" : "  (< 1e-6: NO)")
+          << std::endl;
 }
 
 int
 main()
 {
-  LogInitializer log(2);
+  LogInitializer    log(2);
   const std::string neo_hooke =
     "subsection Materials\n set Passive law = neo-Hooke\n set Incompressibility = "
     "none\n subsection neo-Hooke\n  set Shear modulus = 1\n  set Lame lambda = 5\n end\nend\n";
@@ -80,11 +84,13 @@ main()
     "subsection Materials\n set Passive law = Guccione\n set Incompressibility = "
     "penalty\n set Bulk modulus = 50\nend\n";
   const std::string tets = "subsection Mesh\n set Type = box tetrahedra\nend\n";
-  const std::string q1   = "subsection Finite element\n set Polynomial degree = 1\nend\n";
+  const std::string q1 =
+    "subsection Finite element\n set Polynomial degree = 1\nend\n";
   check("neo-Hooke Q2 hexahedra", neo_hooke);
-  check("neo-Hooke Q1 hexahedra, hand-coded tangent",
-        neo_hooke + q1 +
-          "subsection Materials\n subsection neo-Hooke\n  set Tangent = hand-coded\n end\nend\n");
+  check(
+    "neo-Hooke Q1 hexahedra, hand-coded tangent",
+    neo_hooke + q1 +
+      "subsection Materials\n subsection neo-Hooke\n  set Tangent = hand-coded\n end\nend\n");
   check("Guccione Q2/Q1 hexahedra", guccione_exact);
   check("Guccione Q1 hexahedra, penalty", guccione_penalty + q1);
   check("Guccione P2/P1 tetrahedra", guccione_exact + tets);
@@ -94,5 +100,7 @@ main()
     " set Ellipsoid surface refinements = 1\nend\n"
     "subsection Boundary conditions\n set Dirichlet = 0: xyz\n"
     " set Pressure boundary ids = 1\n set Pressure = 3\nend\n";
-  check("Guccione Q2/Q1 truncated ellipsoid, endocardial pressure", guccione_exact, ellipsoid);
+  check("Guccione Q2/Q1 truncated ellipsoid, endocardial pressure",
+        guccione_exact,
+        ellipsoid);
 }

@@ -17,24 +17,27 @@ using namespace sarcomere;
 void
 check(const std::string &name, const std::vector<std::string> &settings)
 {
-  std::vector<std::string> overrides = {"Mesh/Subdivisions=4, 1, 1",
-                                        "Mesh/Distortion=0.1",
-                                        "Output/Write VTU=false",
-                                        "Output/Print timing=false",
-                                        "Activation/Depolarization time=0.004 + x / 0.5",
-                                        "Time/Time step=0.002"};
+  std::vector<std::string> overrides = {
+    "Mesh/Subdivisions=4, 1, 1",
+    "Mesh/Distortion=0.1",
+    "Output/Write VTU=false",
+    "Output/Print timing=false",
+    "Activation/Depolarization time=0.004 + x / 0.5",
+    "Time/Time step=0.002"};
   overrides.insert(overrides.end(), settings.begin(), settings.end());
   Scene scene;
-  scene.read(std::string(SARCOMERE_SOURCE_DIR) + "/prm/beam_twitch.prm", overrides);
+  scene.read(std::string(SARCOMERE_SOURCE_DIR) + "/prm/beam_twitch.prm",
+             overrides);
   Solid solid(scene);
   solid.setup();
   for (unsigned int n = 1; n <= 8; ++n)
-    AssertThrow(solid.solve_time_step(0.002 * n).converged, ExcMessage("Newton failed"));
+    AssertThrow(solid.solve_time_step(0.002 * n).converged,
+                ExcMessage("Newton failed"));
 
   // Linearisation point: the accepted state plus a perturbation of about
   // 1 % strain, for the step to t = 0.018 s (the front at x = 7 mm).
-  Vector<double> u = solid.get_solution();
-  std::mt19937   rng(1);
+  Vector<double>                         u = solid.get_solution();
+  std::mt19937                           rng(1);
   std::uniform_real_distribution<double> uniform(-1, 1);
   for (auto &value : u)
     value += 1e-6 * uniform(rng);

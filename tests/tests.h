@@ -24,7 +24,10 @@ struct LogInitializer
     deallog.attach(file, /*print_job_id=*/false);
     deallog.depth_console(0);
   }
-  ~LogInitializer() { deallog.detach(); }
+  ~LogInitializer()
+  {
+    deallog.detach();
+  }
   std::ofstream file;
 };
 
@@ -59,7 +62,8 @@ write_file(const std::string &name, const std::string &content)
 inline std::string
 replace_all(std::string text, const std::string &from, const std::string &to)
 {
-  for (std::size_t pos = text.find(from); !from.empty() && pos != std::string::npos;
+  for (std::size_t pos = text.find(from);
+       !from.empty() && pos != std::string::npos;
        pos = text.find(from, pos + to.size()))
     text.replace(pos, from.size(), to);
   return text;

@@ -26,11 +26,11 @@ namespace sarcomere
 
   struct Scene
   {
-    MeshParameters              mesh;
-    FiniteElementParameters     finite_element;
-    Material                    materials;
-    FibreParameters             fibres;
-    std::string                 active_law_name;
+    MeshParameters          mesh;
+    FiniteElementParameters finite_element;
+    Material                materials;
+    FibreParameters         fibres;
+    std::string             active_law_name;
     // The law object; the solver sets its step (ActiveLaw::set_step).
     std::unique_ptr<ActiveLaw>  active_law;
     ActivationParameters        activation;
@@ -39,7 +39,7 @@ namespace sarcomere
     NonlinearSolverParameters   nonlinear_solver;
     OutputParameters            output;
 
-    Scene() = default;
+    Scene()              = default;
     Scene(const Scene &) = delete; // KINSOL's entries point into this object
 
     // Declares every entry (with default, pattern and documentation).

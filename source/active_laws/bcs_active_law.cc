@@ -8,9 +8,9 @@ namespace sarcomere
 {
   namespace
   {
-    const NamedChoice<BCSTimeScheme> scheme_choice(
-      {{"backward Euler", BCSTimeScheme::backward_euler},
-       {"midpoint", BCSTimeScheme::midpoint}});
+    const NamedChoice<BCSTimeScheme>
+      scheme_choice({{"backward Euler", BCSTimeScheme::backward_euler},
+                     {"midpoint", BCSTimeScheme::midpoint}});
   } // namespace
 
   void
@@ -19,23 +19,39 @@ namespace sarcomere
     // Ranges are checked by BCSParameters::check() with messages that name
     // the entry; the patterns only demand numbers.
     const double max = Patterns::Double::max_double_value;
-    prm.declare_entry("sigma0", "1.25e5", Patterns::Double(-max, max),
+    prm.declare_entry("sigma0",
+                      "1.25e5",
+                      Patterns::Double(-max, max),
                       "Maximal active tension sigma0 [Pa].");
-    prm.declare_entry("k0", "1e5", Patterns::Double(-max, max),
+    prm.declare_entry("k0",
+                      "1e5",
+                      Patterns::Double(-max, max),
                       "Maximal active stiffness k0 [Pa].");
-    prm.declare_entry("katp", "35", Patterns::Double(-max, max),
+    prm.declare_entry("katp",
+                      "35",
+                      Patterns::Double(-max, max),
                       "Contraction (ATP binding) rate katp [1/s], > 0.");
-    prm.declare_entry("krs", "20", Patterns::Double(-max, max),
+    prm.declare_entry("krs",
+                      "20",
+                      Patterns::Double(-max, max),
                       "Relaxation rate krs [1/s], > 0.");
-    prm.declare_entry("alpha", "1.5", Patterns::Double(-max, max),
+    prm.declare_entry("alpha",
+                      "1.5",
+                      Patterns::Double(-max, max),
                       "Cross-bridge destruction by fast length changes "
                       "alpha [-], >= 0.");
-    prm.declare_entry("n0", "1", Patterns::Double(-max, max),
+    prm.declare_entry("n0",
+                      "1",
+                      Patterns::Double(-max, max),
                       "Fraction of recruitable cross-bridges n0 [-], in "
                       "[0, 1].");
-    prm.declare_entry("Es", "3e6", Patterns::Double(-max, max),
+    prm.declare_entry("Es",
+                      "3e6",
+                      Patterns::Double(-max, max),
                       "Modulus of the series elastic element Es [Pa], > 0.");
-    prm.declare_entry("mu", "70", Patterns::Double(-max, max),
+    prm.declare_entry("mu",
+                      "70",
+                      Patterns::Double(-max, max),
                       "Viscosity of the contractile branch mu [Pa s], > 0.");
     prm.declare_entry("Series element",
                       "true",

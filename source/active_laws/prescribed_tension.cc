@@ -24,17 +24,18 @@ namespace sarcomere
       void
       parse_parameters(ParameterHandler &prm) override
       {
-        tension = make_function_parser<3>(prm.get("Tension"),
-                                          1,
-                                          "x,y,z,t",
-                                          "Tension");
+        tension =
+          make_function_parser<3>(prm.get("Tension"), 1, "x,y,z,t", "Tension");
       }
 
       void
       check_inputs(const std::vector<Point<3>> &points,
                    const std::vector<double>   &times) const override
       {
-        check_finite(*tension, points, times, "Active law/prescribed tension/Tension");
+        check_finite(*tension,
+                     points,
+                     times,
+                     "Active law/prescribed tension/Tension");
       }
 
       // The parser's time is set here, once per step, and never during the

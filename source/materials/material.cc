@@ -5,10 +5,10 @@ namespace sarcomere
 {
   namespace
   {
-    const NamedChoice<Incompressibility> incompressibility_choice(
-      {{"none", Incompressibility::none},
-       {"penalty", Incompressibility::penalty},
-       {"exact", Incompressibility::exact}});
+    const NamedChoice<Incompressibility>
+      incompressibility_choice({{"none", Incompressibility::none},
+                                {"penalty", Incompressibility::penalty},
+                                {"exact", Incompressibility::exact}});
   } // namespace
 
   void
@@ -32,7 +32,8 @@ namespace sarcomere
                         "needs polynomial degree >= 2).");
       prm.declare_entry("Bulk modulus",
                         "1000",
-                        Patterns::Double(0., Patterns::Double::max_double_value),
+                        Patterns::Double(0.,
+                                         Patterns::Double::max_double_value),
                         "Penalty kappa of U(J) [stress unit]; used with "
                         "Incompressibility = penalty.");
       laws.declare_parameters(prm);

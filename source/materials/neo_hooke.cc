@@ -17,11 +17,13 @@ namespace sarcomere
       {
         prm.declare_entry("Shear modulus",
                           "1",
-                          Patterns::Double(0., Patterns::Double::max_double_value),
+                          Patterns::Double(0.,
+                                           Patterns::Double::max_double_value),
                           "mu [stress unit of the scene, e.g. kPa].");
         prm.declare_entry("Lame lambda",
                           "10",
-                          Patterns::Double(0., Patterns::Double::max_double_value),
+                          Patterns::Double(0.,
+                                           Patterns::Double::max_double_value),
                           "lambda [stress unit].");
         prm.declare_entry("Tangent",
                           "automatic differentiation",
@@ -87,8 +89,8 @@ namespace sarcomere
   {
     const Tensor<2, 3> F_inv_T = transpose(invert(F));
     const double       log_J   = std::log(determinant(F));
-    response.P          = mu * (F - F_inv_T) + lambda * log_J * F_inv_T;
-    response.constraint = 0;
+    response.P                 = mu * (F - F_inv_T) + lambda * log_J * F_inv_T;
+    response.constraint        = 0;
     if (!tangent)
       return;
     for (unsigned int i = 0; i < 3; ++i)

@@ -127,13 +127,12 @@ namespace sarcomere
                          StressResponse      &response)
     {
       constexpr bool tangent = std::is_same_v<ADNumber, SecondDerivatives>;
-      const bool     mixed =
-        material.incompressibility == Incompressibility::exact;
+      const bool mixed = material.incompressibility == Incompressibility::exact;
 
       const Tensor<2, 3>           F_inv_T = transpose(invert(F));
       const Tensor<2, 3, ADNumber> F_ad =
         perturbed_deformation_gradient<ADNumber>(F, F_inv_T);
-      ADNumber psi        = material.law->energy(F_ad, frame);
+      ADNumber psi = material.law->energy(F_ad, frame);
       if (material.incompressibility == Incompressibility::penalty)
         psi += volumetric_penalty_energy(ADNumber(determinant(F_ad)),
                                          material.bulk_modulus);

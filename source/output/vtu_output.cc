@@ -14,15 +14,22 @@ namespace sarcomere
     : access(access)
     , cell_data_dof_handler(access.discretisation().triangulation)
   {
-    field_names = {"fibre", "fibre", "fibre", "J", "fibre_strain", "fibre_stress",
-                   "active_stress"};
+    field_names          = {"fibre",
+                            "fibre",
+                            "fibre",
+                            "J",
+                            "fibre_strain",
+                            "fibre_stress",
+                            "active_stress"};
     const ActiveLaw &law = *access.scene().active_law;
     for (unsigned int s = 0; s < law.n_output_states(); ++s)
       field_names.push_back(law.state_names()[s]);
     if (access.discretisation().triangulation.all_reference_cells_are_simplex())
-      cell_data_fe = std::make_unique<FESystem<3>>(FE_SimplexDGP<3>(0), field_names.size());
+      cell_data_fe =
+        std::make_unique<FESystem<3>>(FE_SimplexDGP<3>(0), field_names.size());
     else
-      cell_data_fe = std::make_unique<FESystem<3>>(FE_DGQ<3>(0), field_names.size());
+      cell_data_fe =
+        std::make_unique<FESystem<3>>(FE_DGQ<3>(0), field_names.size());
     cell_data_dof_handler.distribute_dofs(*cell_data_fe);
   }
 
@@ -39,19 +46,23 @@ namespace sarcomere
     const Vector<double> &u     = access.solution();
 
     // Cell averages of the quadrature-point fields (DG0).
-    Vector<double> cell_fields(cell_data_dof_handler.n_dofs());
-    FEValues<3>    fe_values(*d.mapping, *d.fe, d.quadrature,
+    Vector<double>            cell_fields(cell_data_dof_handler.n_dofs());
+    FEValues<3>               fe_values(*d.mapping,
+                          *d.fe,
+                          d.quadrature,
                           update_gradients | update_values | update_JxW_values);
     const unsigned int        n_q = d.quadrature.size();
     std::vector<Tensor<2, 3>> grad_u(n_q);
     std::vector<double>       p(n_q, 0.);
-    std::vector<types::global_dof_index> cell_dofs(cell_data_fe->n_dofs_per_cell());
-    Vector<double>                       average(field_names.size());
-    auto data_cell = cell_data_dof_handler.begin_active();
+    std::vector<types::global_dof_index> cell_dofs(
+      cell_data_fe->n_dofs_per_cell());
+    Vector<double> average(field_names.size());
+    auto           data_cell = cell_data_dof_handler.begin_active();
     for (const auto &cell : d.dof_handler.active_cell_iterators())
       {
         fe_values.reinit(cell);
-        fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(u, grad_u);
+        fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(u,
+                                                                        grad_u);
         if (d.mixed())
           fe_values[FEValuesExtractors::Scalar(3)].get_function_values(u, p);
         PointHistory *const *points = access.point_history().cell_points(cell);
@@ -63,8 +74,10 @@ namespace sarcomere
             const Tensor<2, 3>  F     = unit_symmetric_tensor<3>() + grad_u[q];
             const Tensor<1, 3> &fibre = point.frame.fibre;
             StressResponse      response;
-            passive_response(scene.materials, F, p[q], point.frame, false, response);
-            add_active_fibre_stress(F, fibre, point.active_stress, 0., false, response);
+            passive_response(
+              scene.materials, F, p[q], point.frame, false, response);
+            add_active_fibre_stress(
+              F, fibre, point.active_stress, 0., false, response);
             const double JxW = fe_values.JxW(q);
             for (unsigned int c = 0; c < 3; ++c)
               average[c] += fibre[c] * JxW;
@@ -85,23 +98,28 @@ namespace sarcomere
     DataOut<3>               data_out;
     std::vector<std::string> solution_names(3, "displacement");
     std::vector<DataComponentInterpretation::DataComponentInterpretation>
-      interpretation(3, DataComponentInterpretation::component_is_part_of_vector);
+      interpretation(3,
+                     DataComponentInterpretation::component_is_part_of_vector);
     if (d.mixed())
       {
         solution_names.emplace_back("pressure");
-        interpretation.push_back(DataComponentInterpretation::component_is_scalar);
+        interpretation.push_back(
+          DataComponentInterpretation::component_is_scalar);
       }
     data_out.add_data_vector(d.dof_handler, u, solution_names, interpretation);
     std::vector<DataComponentInterpretation::DataComponentInterpretation>
-      cell_interpretation(3, DataComponentInterpretation::component_is_part_of_vector);
-    cell_interpretation.resize(field_names.size(),
-                               DataComponentInterpretation::component_is_scalar);
-    data_out.add_data_vector(cell_data_dof_handler, cell_fields, field_names,
+      cell_interpretation(
+        3, DataComponentInterpretation::component_is_part_of_vector);
+    cell_interpretation.resize(
+      field_names.size(), DataComponentInterpretation::component_is_scalar);
+    data_out.add_data_vector(cell_data_dof_handler,
+                             cell_fields,
+                             field_names,
                              cell_interpretation);
 
     // Curved cells need the mapping in every cell, not only at the boundary
     // (deal.II's default), or shared faces of the written mesh do not match.
-    const bool            simplex = d.triangulation.all_reference_cells_are_simplex();
+    const bool simplex = d.triangulation.all_reference_cells_are_simplex();
     DataOutBase::VtkFlags flags;
     flags.write_higher_order_cells = !simplex;
     data_out.set_flags(flags);
@@ -110,9 +128,11 @@ namespace sarcomere
                            DataOut<3>::curved_inner_cells);
 
     const std::string &directory = scene.output.directory;
-    const std::string  name      = "solution-" + Utilities::int_to_string(step, 5) + ".vtu";
-    std::ofstream      vtu(directory + "/" + name);
-    AssertThrow(vtu.good(), ExcMessage("Cannot write " + directory + "/" + name + "."));
+    const std::string  name =
+      "solution-" + Utilities::int_to_string(step, 5) + ".vtu";
+    std::ofstream vtu(directory + "/" + name);
+    AssertThrow(vtu.good(),
+                ExcMessage("Cannot write " + directory + "/" + name + "."));
     data_out.write_vtu(vtu);
     pvd_records.emplace_back(access.time(), name);
     std::ofstream pvd(directory + "/solution.pvd");

@@ -17,7 +17,7 @@ namespace sarcomere
   std::vector<double>
   ActiveStressStatistics::values() const
   {
-    double sum = 0, max = -std::numeric_limits<double>::max();
+    double      sum = 0, max = -std::numeric_limits<double>::max();
     const auto &points = access.point_history().all_points();
     for (const PointHistory *point : points)
       {

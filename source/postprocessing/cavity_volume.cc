@@ -12,8 +12,8 @@ namespace sarcomere
   double
   CavityVolume::volume() const
   {
-    const Discretisation &d = access.discretisation();
-    FEFaceValues<3>       fe_face_values(*d.mapping,
+    const Discretisation     &d = access.discretisation();
+    FEFaceValues<3>           fe_face_values(*d.mapping,
                                    *d.fe,
                                    d.face_quadrature,
                                    update_values | update_gradients |
@@ -28,19 +28,22 @@ namespace sarcomere
     for (const auto &cell : d.dof_handler.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
         if (cell->face(f)->at_boundary() &&
-            std::find(ids.begin(), ids.end(), cell->face(f)->boundary_id()) != ids.end())
+            std::find(ids.begin(), ids.end(), cell->face(f)->boundary_id()) !=
+              ids.end())
           {
             fe_face_values.reinit(cell, f);
-            fe_face_values[FEValuesExtractors::Vector(0)].get_function_gradients(
-              access.solution(), grad_u);
+            fe_face_values[FEValuesExtractors::Vector(0)]
+              .get_function_gradients(access.solution(), grad_u);
             fe_face_values[FEValuesExtractors::Vector(0)].get_function_values(
               access.solution(), u);
             for (unsigned int q = 0; q < n_q; ++q)
               {
                 const Tensor<2, 3> F = unit_symmetric_tensor<3>() + grad_u[q];
-                const Tensor<1, 3> x = fe_face_values.quadrature_point(q) + u[q] - x0;
-                volume -= x * (determinant(F) * transpose(invert(F)) *
-                               fe_face_values.normal_vector(q)) *
+                const Tensor<1, 3> x =
+                  fe_face_values.quadrature_point(q) + u[q] - x0;
+                volume -= x *
+                          (determinant(F) * transpose(invert(F)) *
+                           fe_face_values.normal_vector(q)) *
                           fe_face_values.JxW(q) / 3.;
               }
           }

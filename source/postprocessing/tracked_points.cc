@@ -18,12 +18,17 @@ namespace sarcomere
         try
           {
             const auto found =
-              GridTools::find_active_cell_around_point(*d.mapping, d.triangulation, x);
+              GridTools::find_active_cell_around_point(*d.mapping,
+                                                       d.triangulation,
+                                                       x);
             found_cell = found.first.state() == IteratorState::valid;
             if (found_cell)
               {
                 point.cell = typename DoFHandler<3>::active_cell_iterator(
-                  &d.triangulation, found.first->level(), found.first->index(), &d.dof_handler);
+                  &d.triangulation,
+                  found.first->level(),
+                  found.first->index(),
+                  &d.dof_handler);
                 point.reference_point = found.second;
               }
           }
@@ -33,7 +38,8 @@ namespace sarcomere
         where << x;
         AssertThrow(found_cell,
                     ExcMessage("Postprocessing/Points: the point '" + label +
-                               "' (" + where.str() + ") lies outside the mesh."));
+                               "' (" + where.str() +
+                               ") lies outside the mesh."));
         located.push_back(point);
       }
   }
@@ -51,8 +57,8 @@ namespace sarcomere
   std::vector<Point<3>>
   TrackedPoints::positions() const
   {
-    const Discretisation &d = access.discretisation();
-    std::vector<Point<3>> result;
+    const Discretisation     &d = access.discretisation();
+    std::vector<Point<3>>     result;
     std::vector<Tensor<1, 3>> u(1);
     for (const LocatedPoint &point : located)
       {
@@ -61,7 +67,8 @@ namespace sarcomere
                               Quadrature<3>(point.reference_point),
                               update_values | update_quadrature_points);
         fe_values.reinit(point.cell);
-        fe_values[FEValuesExtractors::Vector(0)].get_function_values(access.solution(), u);
+        fe_values[FEValuesExtractors::Vector(0)].get_function_values(
+          access.solution(), u);
         result.push_back(fe_values.quadrature_point(0) + u[0]);
       }
     return result;

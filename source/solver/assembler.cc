@@ -87,10 +87,10 @@ namespace sarcomere
   void
   Assembler::local_assemble(
     const typename DoFHandler<3>::active_cell_iterator &cell,
-    ScratchData                                         &scratch,
-    CopyData                                            &copy,
-    const Vector<double>                                &u,
-    const bool                                           tangent) const
+    ScratchData                                        &scratch,
+    CopyData                                           &copy,
+    const Vector<double>                               &u,
+    const bool                                          tangent) const
   {
     const FiniteElement<3> &fe            = *discretisation.fe;
     const unsigned int      dofs_per_cell = fe.n_dofs_per_cell();
@@ -107,7 +107,8 @@ namespace sarcomere
 
     FEValues<3> &fe_values = scratch.fe_values;
     fe_values.reinit(cell);
-    fe_values[displacement].get_function_gradients(u, scratch.displacement_gradients);
+    fe_values[displacement].get_function_gradients(
+      u, scratch.displacement_gradients);
     if (mixed)
       fe_values[pressure_field].get_function_values(u, scratch.pressure_values);
 
@@ -126,8 +127,10 @@ namespace sarcomere
                          point.frame,
                          tangent,
                          response);
-        const ActiveStress active =
-          active_law.stress(point.active, point.state, fibre_strain(F, fibre), nullptr);
+        const ActiveStress active = active_law.stress(point.active,
+                                                      point.state,
+                                                      fibre_strain(F, fibre),
+                                                      nullptr);
         add_active_fibre_stress(
           F, fibre, active.stress, active.dstress_dstrain, tangent, response);
 
@@ -168,7 +171,8 @@ namespace sarcomere
               {
                 const unsigned int c_j = component[j];
                 if (c_i < 3 && c_j < 3)
-                  copy.cell_matrix(i, j) += A_grad[i][c_j] * fe_values.shape_grad(j, q);
+                  copy.cell_matrix(i, j) +=
+                    A_grad[i][c_j] * fe_values.shape_grad(j, q);
                 else if (c_i < 3)
                   copy.cell_matrix(i, j) +=
                     (response.dP_dp[c_i] * fe_values.shape_grad(i, q)) *
@@ -196,10 +200,11 @@ namespace sarcomere
           u, scratch.face_displacement_gradients);
         for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
           {
-            const Tensor<2, 3> F =
-              unit_symmetric_tensor<3>() + scratch.face_displacement_gradients[q];
+            const Tensor<2, 3> F = unit_symmetric_tensor<3>() +
+                                   scratch.face_displacement_gradients[q];
             const FollowerPressureResponse load =
-              follower_pressure(pressure->value(fe_face_values.quadrature_point(q)),
+              follower_pressure(pressure->value(
+                                  fe_face_values.quadrature_point(q)),
                                 F,
                                 fe_face_values.normal_vector(q),
                                 tangent);
@@ -232,8 +237,8 @@ namespace sarcomere
     TimerOutput::Scope timer_section(timer,
                                      matrix ? "Assemble Jacobian" :
                                               "Assemble residual");
-    Vector<double>  local_residual;
-    Vector<double> &rhs = residual ? *residual : local_residual;
+    Vector<double>     local_residual;
+    Vector<double>    &rhs = residual ? *residual : local_residual;
     rhs.reinit(discretisation.dof_handler.n_dofs());
     if (matrix)
       *matrix = 0;
@@ -244,8 +249,8 @@ namespace sarcomere
       discretisation.dof_handler.begin_active(),
       discretisation.dof_handler.end(),
       [&](const typename DoFHandler<3>::active_cell_iterator &cell,
-          ScratchData                                         &scratch,
-          CopyData                                            &copy) {
+          ScratchData                                        &scratch,
+          CopyData                                           &copy) {
         // Exceptions do not leave WorkStream's worker threads: a failing
         // cell is reported through its copy data and rethrown below.
         copy.failure.clear();
@@ -265,8 +270,11 @@ namespace sarcomere
             return;
           }
         if (tangent)
-          constraints.distribute_local_to_global(
-            copy.cell_matrix, copy.cell_residual, copy.dof_indices, *matrix, rhs);
+          constraints.distribute_local_to_global(copy.cell_matrix,
+                                                 copy.cell_residual,
+                                                 copy.dof_indices,
+                                                 *matrix,
+                                                 rhs);
         else
           constraints.distribute_local_to_global(copy.cell_residual,
                                                  copy.dof_indices,
@@ -283,7 +291,7 @@ namespace sarcomere
   void
   Assembler::commit(const Vector<double> &u)
   {
-    FEValues<3> fe_values(*discretisation.mapping,
+    FEValues<3>               fe_values(*discretisation.mapping,
                           *discretisation.fe,
                           discretisation.quadrature,
                           update_gradients);
@@ -292,17 +300,20 @@ namespace sarcomere
     for (const auto &cell : discretisation.dof_handler.active_cell_iterators())
       {
         fe_values.reinit(cell);
-        fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(u, grad_u);
+        fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(u,
+                                                                        grad_u);
         PointHistory *const *points = point_history.cell_points(cell);
         for (unsigned int q = 0; q < grad_u.size(); ++q)
           {
             PointHistory      &point = *points[q];
             const Tensor<2, 3> F     = unit_symmetric_tensor<3>() + grad_u[q];
             trial                    = point.state;
-            point.active_stress =
-              active_law
-                .stress(point.active, point.state, fibre_strain(F, point.frame.fibre), &trial)
-                .stress;
+            point.active_stress      = active_law
+                                    .stress(point.active,
+                                            point.state,
+                                            fibre_strain(F, point.frame.fibre),
+                                            &trial)
+                                    .stress;
             point.state.swap(trial);
           }
       }

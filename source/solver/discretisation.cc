@@ -61,32 +61,37 @@ namespace sarcomere
     const unsigned int n_gauss = k + 1 + scene.finite_element.extra_quadrature;
     if (triangulation.all_reference_cells_are_simplex())
       {
-        mapping   = std::make_unique<MappingFE<3>>(FE_SimplexP<3>(1));
-        linear_fe = std::make_unique<FE_SimplexP<3>>(1);
-        fe        = mixed_ ? std::make_unique<FESystem<3>>(FE_SimplexP<3>(k),
+        mapping    = std::make_unique<MappingFE<3>>(FE_SimplexP<3>(1));
+        linear_fe  = std::make_unique<FE_SimplexP<3>>(1);
+        fe         = mixed_ ? std::make_unique<FESystem<3>>(FE_SimplexP<3>(k),
                                                     3,
                                                     FE_SimplexP<3>(k - 1),
                                                     1) :
-                             std::make_unique<FESystem<3>>(FE_SimplexP<3>(k), 3);
-        quadrature      = QGaussSimplex<3>(std::min(n_gauss, 4u));
+                              std::make_unique<FESystem<3>>(FE_SimplexP<3>(k), 3);
+        quadrature = QGaussSimplex<3>(std::min(n_gauss, 4u));
         face_quadrature = QGaussSimplex<2>(std::min(n_gauss, 4u));
-        description_    = "P" + (mixed_ ? std::to_string(k) + "/P" + std::to_string(k - 1) :
-                                          std::to_string(k)) +
-                       " tetrahedra";
+        description_ =
+          "P" +
+          (mixed_ ? std::to_string(k) + "/P" + std::to_string(k - 1) :
+                    std::to_string(k)) +
+          " tetrahedra";
       }
     else
       {
         // Quadratic geometry on curved meshes (the ellipsoid) even for Q1.
         mapping = std::make_unique<MappingQ<3>>(
           scene.mesh.type == "truncated ellipsoid" ? std::max(k, 2u) : k);
-        linear_fe = std::make_unique<FE_Q<3>>(1);
-        fe = mixed_ ? std::make_unique<FESystem<3>>(FE_Q<3>(k), 3, FE_Q<3>(k - 1), 1) :
-                      std::make_unique<FESystem<3>>(FE_Q<3>(k), 3);
+        linear_fe       = std::make_unique<FE_Q<3>>(1);
+        fe              = mixed_ ?
+                            std::make_unique<FESystem<3>>(FE_Q<3>(k), 3, FE_Q<3>(k - 1), 1) :
+                            std::make_unique<FESystem<3>>(FE_Q<3>(k), 3);
         quadrature      = QGauss<3>(n_gauss);
         face_quadrature = QGauss<2>(n_gauss);
-        description_    = "Q" + (mixed_ ? std::to_string(k) + "/Q" + std::to_string(k - 1) :
-                                          std::to_string(k)) +
-                       " hexahedra";
+        description_ =
+          "Q" +
+          (mixed_ ? std::to_string(k) + "/Q" + std::to_string(k - 1) :
+                    std::to_string(k)) +
+          " hexahedra";
       }
     if (scene.materials.incompressibility == Incompressibility::penalty)
       description_ += ", volumetric penalty";
@@ -100,8 +105,9 @@ namespace sarcomere
     const auto ids = triangulation.get_boundary_ids();
     for (const auto id : scene.output.cavity_ids)
       AssertThrow(std::find(ids.begin(), ids.end(), id) != ids.end(),
-                  ExcMessage("Postprocessing/Cavity boundary ids names boundary id " +
-                             std::to_string(id) + ", which the mesh does not have."));
+                  ExcMessage(
+                    "Postprocessing/Cavity boundary ids names boundary id " +
+                    std::to_string(id) + ", which the mesh does not have."));
     make_finite_element();
     dof_handler.distribute_dofs(*fe);
 
@@ -136,8 +142,12 @@ namespace sarcomere
         std::vector<bool> component_mask(fe->n_components(), false);
         for (unsigned int d = 0; d < 3; ++d)
           component_mask[d] = mask[d];
-        VectorTools::interpolate_boundary_values(
-          *mapping, dof_handler, id, values, constraints, ComponentMask(component_mask));
+        VectorTools::interpolate_boundary_values(*mapping,
+                                                 dof_handler,
+                                                 id,
+                                                 values,
+                                                 constraints,
+                                                 ComponentMask(component_mask));
       }
   }
 } // namespace sarcomere

@@ -37,12 +37,14 @@ namespace sarcomere
       if (!discretisation.zero_constraints.is_constrained(i))
         stiffness = std::max(stiffness, std::abs(matrix.diag_element(i)));
     double diameter = 0;
-    for (const auto &cell : discretisation.triangulation.active_cell_iterators())
+    for (const auto &cell :
+         discretisation.triangulation.active_cell_iterators())
       diameter = std::max(diameter, cell->diameter());
     force_scale = stiffness * diameter;
     AssertThrow(std::isfinite(force_scale) && force_scale > 0,
-                ExcMessage("The Jacobian in the reference configuration has no "
-                           "positive diagonal: check the material parameters."));
+                ExcMessage(
+                  "The Jacobian in the reference configuration has no "
+                  "positive diagonal: check the material parameters."));
   }
 
   // Predictor for a change of the Dirichlet values g (eq. 4.3): one
@@ -129,8 +131,9 @@ namespace sarcomere
     };
     // The 9.4 wrapper ignores the return value of setup_jacobian: a failed
     // set-up is remembered and reported by the linear solve instead.
-    bool jacobian_failed = false;
-    kinsol.setup_jacobian = [&](const Vector<double> &x, const Vector<double> &F) {
+    bool jacobian_failed  = false;
+    kinsol.setup_jacobian = [&](const Vector<double> &x,
+                                const Vector<double> &F) {
       report.residuals.push_back(F.linfty_norm());
       try
         {
@@ -164,7 +167,8 @@ namespace sarcomere
         assembler.assemble(u, &residual, nullptr, zero);
         const double final_residual = residual.linfty_norm();
         report.residuals.push_back(final_residual);
-        report.converged = std::isfinite(final_residual) && final_residual <= tolerance;
+        report.converged =
+          std::isfinite(final_residual) && final_residual <= tolerance;
       }
     catch (const std::exception &)
       {

@@ -42,15 +42,19 @@ namespace sarcomere
                               quadrature,
                               update_values | update_quadrature_points);
 
-    const auto &a = scene.activation;
+    const auto         &a = scene.activation;
     std::vector<double> Td, APD;
     if (law.uses_activation())
       {
-        Td  = vertex_field(triangulation, a.depolarization_time,
-                          a.depolarization_time_file, 1,
+        Td  = vertex_field(triangulation,
+                          a.depolarization_time,
+                          a.depolarization_time_file,
+                          1,
                           "Activation/Depolarization time");
-        APD = vertex_field(triangulation, a.action_potential_duration,
-                           a.action_potential_duration_file, 1,
+        APD = vertex_field(triangulation,
+                           a.action_potential_duration,
+                           a.action_potential_duration_file,
+                           1,
                            "Activation/Action potential duration");
       }
 
@@ -67,7 +71,7 @@ namespace sarcomere
         const auto cell_data = storage.get_data(cell);
         for (unsigned int q = 0; q < quadrature.size(); ++q)
           {
-            PointHistory &point   = *cell_data[q];
+            PointHistory &point = *cell_data[q];
             this->points[cell->active_cell_index() * n_points_per_cell + q] =
               cell_data[q].get();
             point.frame           = frame_from_fibre(cell_fibres[q]);
@@ -77,8 +81,9 @@ namespace sarcomere
                 std::array<double, 2> value = {{0, 0}}; // Td, APD
                 for (const unsigned int v : cell->vertex_indices())
                   {
-                    const double w = a.cell_centre ? 1.0 / cell->n_vertices() :
-                                                     linear_values.shape_value(v, q);
+                    const double w = a.cell_centre ?
+                                       1.0 / cell->n_vertices() :
+                                       linear_values.shape_value(v, q);
                     value[0] += w * Td[cell->vertex_index(v)];
                     value[1] += w * APD[cell->vertex_index(v)];
                   }
@@ -88,7 +93,9 @@ namespace sarcomere
                   }
                 catch (const std::exception &exc)
                   {
-                    AssertThrow(false, ExcMessage("Activation: " + error_message(exc)));
+                    AssertThrow(false,
+                                ExcMessage("Activation: " +
+                                           error_message(exc)));
                   }
                 point.active.depolarization_time       = value[0];
                 point.active.action_potential_duration = value[1];

@@ -10,7 +10,8 @@ namespace sarcomere
   Solid::Solid(const Scene &scene)
     : scene(scene)
     , timer(std::cout,
-            scene.output.print_timing ? TimerOutput::summary : TimerOutput::never,
+            scene.output.print_timing ? TimerOutput::summary :
+                                        TimerOutput::never,
             TimerOutput::wall_times)
     , discretisation(scene)
     , assembler(scene, discretisation, point_history, timer)
@@ -23,15 +24,16 @@ namespace sarcomere
   {
     discretisation.setup();
     solution.reinit(discretisation.dof_handler.n_dofs());
-    scene.active_law->check_inputs(
-      vertex_points(discretisation.triangulation),
-      sample_times(scene.time.end_time, scene.time.time_step));
+    scene.active_law->check_inputs(vertex_points(discretisation.triangulation),
+                                   sample_times(scene.time.end_time,
+                                                scene.time.time_step));
     point_history.setup(scene, discretisation);
     assembler.set_step(0., scene.time.time_step);
     nonlinear_solver.setup();
 
     if (scene.active_law_name != "none")
-      postprocessors.push_back(std::make_unique<ActiveStressStatistics>(access));
+      postprocessors.push_back(
+        std::make_unique<ActiveStressStatistics>(access));
     if (!scene.output.cavity_ids.empty())
       postprocessors.push_back(std::make_unique<CavityVolume>(access));
     tracked_points = std::make_unique<TrackedPoints>(access);
@@ -64,7 +66,8 @@ namespace sarcomere
     assembler.assemble(u,
                        residual,
                        matrix,
-                       constraints ? *constraints : discretisation.zero_constraints);
+                       constraints ? *constraints :
+                                     discretisation.zero_constraints);
   }
 
   std::vector<double>
@@ -88,8 +91,11 @@ namespace sarcomere
   std::vector<std::string>
   Solid::statistics_columns() const
   {
-    std::vector<std::string> columns = {
-      "step", "time", "newton_iterations", "initial_residual", "final_residual"};
+    std::vector<std::string> columns = {"step",
+                                        "time",
+                                        "newton_iterations",
+                                        "initial_residual",
+                                        "final_residual"};
     for (const auto &postprocessor : postprocessors)
       for (const std::string &column : postprocessor->columns())
         columns.push_back(column);
@@ -99,7 +105,8 @@ namespace sarcomere
   }
 
   std::vector<double>
-  Solid::statistics_row(const unsigned int step, const NewtonReport &report) const
+  Solid::statistics_row(const unsigned int  step,
+                        const NewtonReport &report) const
   {
     std::vector<double> row = {double(step),
                                time,
@@ -133,7 +140,8 @@ namespace sarcomere
               << discretisation.triangulation.n_active_cells() << " cells, "
               << discretisation.dof_handler.n_dofs() << " DoFs" << std::endl;
     std::filesystem::create_directories(scene.output.directory);
-    const std::string statistics_file = scene.output.directory + "/statistics.csv";
+    const std::string statistics_file =
+      scene.output.directory + "/statistics.csv";
 
     Timer        wall_clock;
     StepControl  step_control(scene.time);
@@ -161,9 +169,9 @@ namespace sarcomere
         step_control.accept();
         ++step;
         n_newton += report.iterations;
-        std::cout << "step " << std::setw(4) << step << "  t = " << std::setw(10)
-                  << std::setprecision(6) << time << "  Newton " << std::setw(2)
-                  << report.iterations << " ";
+        std::cout << "step " << std::setw(4) << step
+                  << "  t = " << std::setw(10) << std::setprecision(6) << time
+                  << "  Newton " << std::setw(2) << report.iterations << " ";
         print_residuals(report.residuals);
         std::cout << std::endl;
 
@@ -179,15 +187,15 @@ namespace sarcomere
     std::cout << "summary: " << step << " steps, " << n_newton
               << " Newton iterations" << std::endl;
     if (!scene.output.cavity_ids.empty())
-      std::cout << "  cavity volume: " << std::setprecision(7) << cavity_volume()
-                << std::endl;
+      std::cout << "  cavity volume: " << std::setprecision(7)
+                << cavity_volume() << std::endl;
     const auto positions = point_positions();
     for (unsigned int i = 0; i < positions.size(); ++i)
       std::cout << "  point " << scene.output.points[i].first << ": "
-                << std::setprecision(7) << positions[i][0] << ' ' << positions[i][1]
-                << ' ' << positions[i][2] << std::endl;
+                << std::setprecision(7) << positions[i][0] << ' '
+                << positions[i][1] << ' ' << positions[i][2] << std::endl;
     if (scene.output.print_timing)
-      std::cout << "  wall time " << std::setprecision(3) << wall_clock.wall_time()
-                << " s" << std::endl;
+      std::cout << "  wall time " << std::setprecision(3)
+                << wall_clock.wall_time() << " s" << std::endl;
   }
 } // namespace sarcomere

@@ -65,8 +65,8 @@ namespace sarcomere
   TimeParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Time");
-    end_time      = prm.get_double("End time");
-    time_step     = prm.get_double("Time step");
+    end_time         = prm.get_double("End time");
+    time_step        = prm.get_double("Time step");
     max_step_cuts    = prm.get_integer("Maximum step cuts");
     max_failed_steps = prm.get_integer("Maximum failed steps");
     prm.leave_subsection();
@@ -75,9 +75,10 @@ namespace sarcomere
     // time, and a step below the round-off of the end time makes no
     // progress.
     AssertThrow(end_time / time_step <= 1e8,
-                ExcMessage("Time/Time step = " + Utilities::to_string(time_step) +
-                           " gives more than 1e8 steps up to Time/End time = " +
-                           Utilities::to_string(end_time) + "."));
+                ExcMessage(
+                  "Time/Time step = " + Utilities::to_string(time_step) +
+                  " gives more than 1e8 steps up to Time/End time = " +
+                  Utilities::to_string(end_time) + "."));
     AssertThrow(end_time > 0, ExcMessage("Time/End time must be > 0."));
   }
 
@@ -118,12 +119,13 @@ namespace sarcomere
     prm.enter_subsection("Nonlinear solver");
     relative_tolerance = prm.get_double("Relative tolerance");
     prm.leave_subsection();
-    AssertThrow(kinsol.strategy ==
-                    SUNDIALS::KINSOL<Vector<double>>::AdditionalData::newton ||
-                  kinsol.strategy == SUNDIALS::KINSOL<
-                                       Vector<double>>::AdditionalData::linesearch,
-                ExcMessage("Nonlinear solver/KINSOL/Solution strategy must be "
-                           "newton or linesearch: the solver provides the "
-                           "exact Jacobian."));
+    AssertThrow(
+      kinsol.strategy ==
+          SUNDIALS::KINSOL<Vector<double>>::AdditionalData::newton ||
+        kinsol.strategy ==
+          SUNDIALS::KINSOL<Vector<double>>::AdditionalData::linesearch,
+      ExcMessage("Nonlinear solver/KINSOL/Solution strategy must be "
+                 "newton or linesearch: the solver provides the "
+                 "exact Jacobian."));
   }
 } // namespace sarcomere

@@ -48,11 +48,13 @@ namespace sarcomere
   {
     ++failures;
     std::ostringstream message;
-    message << std::setprecision(10) << "Newton's method did not converge at t = "
-            << t_new << " with the step " << dt << ", ";
+    message << std::setprecision(10)
+            << "Newton's method did not converge at t = " << t_new
+            << " with the step " << dt << ", ";
     if (level >= parameters.max_step_cuts)
-      message << "the smallest allowed (Time/Time step / 2^" << parameters.max_step_cuts
-              << ", Time/Maximum step cuts); " << reason << ".";
+      message << "the smallest allowed (Time/Time step / 2^"
+              << parameters.max_step_cuts << ", Time/Maximum step cuts); "
+              << reason << ".";
     else
       message << "after " << failures << " failed steps in all (Time/Maximum "
               << "failed steps); " << reason << ".";

@@ -7,6 +7,7 @@
 #define sarcomere_base_plugin_registry_h
 
 #include <deal.II/base/exceptions.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <functional>
@@ -122,14 +123,14 @@ namespace sarcomere
 // the implementation `name` of the family `Interface`.
 #define SARCOMERE_CONCATENATE_IMPL(a, b) a##b
 #define SARCOMERE_CONCATENATE(a, b) SARCOMERE_CONCATENATE_IMPL(a, b)
-#define SARCOMERE_REGISTER_PLUGIN(Interface, Class, name, description)  \
-  namespace                                                             \
-  {                                                                     \
-    const bool SARCOMERE_CONCATENATE(sarcomere_registered_, __LINE__) = \
-      ::sarcomere::PluginRegistry<Interface>::instance().add(           \
-        {name, description, &Class::declare_parameters, []() {         \
-           return std::unique_ptr<Interface>(std::make_unique<Class>());  \
-         }});                                                           \
+#define SARCOMERE_REGISTER_PLUGIN(Interface, Class, name, description)   \
+  namespace                                                              \
+  {                                                                      \
+    const bool SARCOMERE_CONCATENATE(sarcomere_registered_, __LINE__) =  \
+      ::sarcomere::PluginRegistry<Interface>::instance().add(            \
+        {name, description, &Class::declare_parameters, []() {           \
+           return std::unique_ptr<Interface>(std::make_unique<Class>()); \
+         }});                                                            \
   }
 
 #endif

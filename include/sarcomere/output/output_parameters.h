@@ -18,7 +18,7 @@ namespace sarcomere
   {
     std::string  directory; // relative to the working directory
     bool         write_vtu;
-    unsigned int interval;  // write a VTU every `interval` steps
+    unsigned int interval; // write a VTU every `interval` steps
     bool         print_timing;
     std::vector<std::pair<std::string, Point<3>>> points; // labelled points
     std::vector<types::boundary_id> cavity_ids; // surfaces enclosing a cavity

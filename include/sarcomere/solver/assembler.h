@@ -50,9 +50,9 @@ namespace sarcomere
 
     void
     local_assemble(const typename DoFHandler<3>::active_cell_iterator &cell,
-                   ScratchData                                         &scratch,
-                   CopyData                                            &copy,
-                   const Vector<double>                                &u,
+                   ScratchData                                        &scratch,
+                   CopyData                                           &copy,
+                   const Vector<double>                               &u,
                    const bool tangent) const;
 
     const Scene                       &scene;

@@ -53,15 +53,15 @@ namespace sarcomere
       return mixed_;
     }
 
-    Triangulation<3>          triangulation;
+    Triangulation<3>                  triangulation;
     std::unique_ptr<Mapping<3>>       mapping;
     std::unique_ptr<FESystem<3>>      fe;
     std::unique_ptr<FiniteElement<3>> linear_fe; // Q1 or P1: vertex fields
-    DoFHandler<3>             dof_handler;
-    Quadrature<3>             quadrature;
-    Quadrature<2>             face_quadrature;
-    AffineConstraints<double> zero_constraints;
-    SparsityPattern           sparsity_pattern;
+    DoFHandler<3>                     dof_handler;
+    Quadrature<3>                     quadrature;
+    Quadrature<2>                     face_quadrature;
+    AffineConstraints<double>         zero_constraints;
+    SparsityPattern                   sparsity_pattern;
 
   private:
     void

@@ -20,9 +20,10 @@ namespace sarcomere
   // What one Newton solve did.
   struct NewtonReport
   {
-    bool                converged  = false;
-    unsigned int        iterations = 0;
-    std::vector<double> residuals; // max-norm at each Jacobian set-up, then final
+    bool         converged  = false;
+    unsigned int iterations = 0;
+    std::vector<double>
+      residuals; // max-norm at each Jacobian set-up, then final
   };
 
   class NonlinearSolver

@@ -36,7 +36,8 @@ namespace sarcomere
     // The points of a cell, without allocation (CellDataStorage::get_data
     // returns a new vector of shared pointers at every call).
     PointHistory *const *
-    cell_points(const typename Triangulation<3>::active_cell_iterator &cell) const
+    cell_points(
+      const typename Triangulation<3>::active_cell_iterator &cell) const
     {
       return &points[cell->active_cell_index() * n_points_per_cell];
     }

@@ -3,8 +3,8 @@
 #define sarcomere_solver_solver_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
-#include <deal.II/sundials/kinsol.h>
 #include <deal.II/lac/vector.h>
+#include <deal.II/sundials/kinsol.h>
 
 namespace sarcomere
 {
@@ -12,8 +12,8 @@ namespace sarcomere
 
   struct FiniteElementParameters
   {
-    unsigned int degree;             // displacement polynomial degree
-    unsigned int extra_quadrature;   // quadrature order above degree + 1
+    unsigned int degree;           // displacement polynomial degree
+    unsigned int extra_quadrature; // quadrature order above degree + 1
 
     static void
     declare_parameters(ParameterHandler &prm);
