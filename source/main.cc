@@ -12,12 +12,15 @@ namespace
 {
   const char *usage =
     "usage: sarcomere SCENE.prm [--set \"Subsection/Entry=value\"]...\n"
+    "       sarcomere SCENE.prm --resume [--set ...]\n"
     "       sarcomere --print-parameters\n"
     "       sarcomere --help\n"
     "\n"
     "Solves the quasi-static finite-strain mechanics of the scene and writes\n"
     "VTU files, solution.pvd and statistics.csv into Output/Directory.\n"
     "  --set S/E=V         override an entry of the scene (repeatable)\n"
+    "  --resume            continue from the newest checkpoint in\n"
+    "                      Output/Directory (Output/Checkpoint interval)\n"
     "  --print-parameters  print every entry with its default, pattern and\n"
     "                      documentation\n";
 }
@@ -31,6 +34,7 @@ main(int argc, char **argv)
       std::string              scene_file;
       bool                     have_scene = false;
       std::vector<std::string> overrides;
+      bool                     resume = false;
       for (int i = 1; i < argc; ++i)
         {
           const std::string arg = argv[i];
@@ -54,6 +58,8 @@ main(int argc, char **argv)
                                          "'Subsection/Entry=value'.");
               overrides.emplace_back(argv[++i]);
             }
+          else if (arg == "--resume")
+            resume = true;
           else if (arg.rfind("--set=", 0) == 0)
             overrides.emplace_back(arg.substr(6));
           else if (!arg.empty() && arg[0] == '-')
@@ -77,7 +83,7 @@ main(int argc, char **argv)
       scene.read(scene_file, overrides);
       Solid solid(scene);
       solid.setup();
-      solid.run();
+      solid.run(resume);
     }
   catch (const std::bad_alloc &)
     {

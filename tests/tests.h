@@ -4,6 +4,7 @@
 #define sarcomere_tests_h
 
 #include <deal.II/base/logstream.h>
+#include <deal.II/base/utilities.h>
 
 #include <array>
 #include <cstdio>

@@ -16,8 +16,15 @@ namespace sarcomere
       prm.declare_entry("Directory",
                         "output",
                         Patterns::Anything(),
-                        "Folder for the VTU/PVD files and statistics.csv, "
-                        "relative to the working directory.");
+                        "Folder for the VTU/PVD files, statistics.csv and "
+                        "the checkpoints, relative to the working directory. "
+                        "Once a scene has been read and set up without error, "
+                        "the run removes the files an earlier run left there "
+                        "(solution-*.vtu, solution.pvd, statistics.csv, "
+                        "checkpoint-*.bin), so that the folder always holds "
+                        "the results of one run; a run that stops at its "
+                        "input leaves them as they were. Two runs cannot "
+                        "write into the same folder at once.");
       prm.declare_entry("Write VTU",
                         "true",
                         Patterns::Bool(),
@@ -28,6 +35,14 @@ namespace sarcomere
                         Patterns::Integer(1),
                         "Write a VTU file every this many steps (the last "
                         "step is always written) [-].");
+      prm.declare_entry("Checkpoint interval",
+                        "0",
+                        Patterns::Integer(0),
+                        "Write a checkpoint every this many steps (0: "
+                        "never): the solution, the state of every quadrature "
+                        "point, the time and the step control, from which "
+                        "`sarcomere SCENE --resume` continues the run. The "
+                        "last two checkpoints are kept [-].");
       prm.declare_entry("Print timing",
                         "true",
                         Patterns::Bool(),
@@ -64,10 +79,11 @@ namespace sarcomere
   OutputParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Output");
-    directory    = prm.get("Directory");
-    write_vtu    = prm.get_bool("Write VTU");
-    interval     = prm.get_integer("Interval");
-    print_timing = prm.get_bool("Print timing");
+    directory           = prm.get("Directory");
+    write_vtu           = prm.get_bool("Write VTU");
+    interval            = prm.get_integer("Interval");
+    print_timing        = prm.get_bool("Print timing");
+    checkpoint_interval = prm.get_integer("Checkpoint interval");
     prm.leave_subsection();
     AssertThrow(!directory.empty(),
                 ExcMessage("Output/Directory must not be empty."));

@@ -5,8 +5,8 @@
 
 #include <sarcomere/materials/stress_response.h>
 #include <sarcomere/output/vtu_output.h>
+#include <sarcomere/utilities/output_file.h>
 
-#include <fstream>
 
 namespace sarcomere
 {
@@ -127,15 +127,16 @@ namespace sarcomere
                            simplex ? 1 : scene.finite_element.degree,
                            DataOut<3>::curved_inner_cells);
 
+    // Each file is complete or absent: a kill at any moment leaves the
+    // previous solution.pvd and every VTU it names intact.
     const std::string &directory = scene.output.directory;
     const std::string  name =
       "solution-" + Utilities::int_to_string(step, 5) + ".vtu";
-    std::ofstream vtu(directory + "/" + name);
-    AssertThrow(vtu.good(),
-                ExcMessage("Cannot write " + directory + "/" + name + "."));
-    data_out.write_vtu(vtu);
+    write_file_atomically(directory + "/" + name,
+                          [&](std::ostream &out) { data_out.write_vtu(out); });
     pvd_records.emplace_back(access.time(), name);
-    std::ofstream pvd(directory + "/solution.pvd");
-    DataOutBase::write_pvd_record(pvd, pvd_records);
+    write_file_atomically(directory + "/solution.pvd", [&](std::ostream &out) {
+      DataOutBase::write_pvd_record(out, pvd_records);
+    });
   }
 } // namespace sarcomere

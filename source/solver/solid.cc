@@ -1,5 +1,6 @@
 #include <sarcomere/solver/solid.h>
 #include <sarcomere/solver/step_control.h>
+#include <sarcomere/utilities/output_file.h>
 
 #include <filesystem>
 #include <iomanip>
@@ -133,22 +134,117 @@ namespace sarcomere
     }
   } // namespace
 
+  namespace
+  {
+    // The files a run writes into Output/Directory.
+    bool
+    is_result_file(const std::string &name)
+    {
+      const auto starts = [&](const char *prefix) {
+        return name.rfind(prefix, 0) == 0;
+      };
+      return name == "statistics.csv" || name == "solution.pvd" ||
+             (starts("solution-") && name.size() > 4 &&
+              name.substr(name.size() - 4) == ".vtu") ||
+             (starts("checkpoint-") && name.size() > 4 &&
+              name.substr(name.size() - 4) == ".bin") ||
+             name.find(".tmp.") != std::string::npos;
+    }
+  } // namespace
+
+  Checkpoint
+  Solid::checkpoint(const unsigned int step,
+                    const unsigned int n_newton,
+                    const StepControl &step_control) const
+  {
+    Checkpoint c;
+    c.step                     = step;
+    c.time                     = time;
+    c.n_newton                 = n_newton;
+    const StepControl::State s = step_control.state();
+    c.step_size                = s.dt;
+    c.step_level               = s.level;
+    c.failures                 = s.failures;
+    c.statistics_rows          = statistics.n_rows();
+    c.solution.assign(solution.begin(), solution.end());
+    for (const PointHistory *point : point_history.all_points())
+      {
+        c.point_values.insert(c.point_values.end(),
+                              point->state.begin(),
+                              point->state.end());
+        c.point_values.push_back(point->active_stress);
+      }
+    if (vtu_output)
+      c.pvd_records = vtu_output->records();
+    return c;
+  }
+
   void
-  Solid::run()
+  Solid::restore(const Checkpoint &c,
+                 unsigned int     &step,
+                 unsigned int     &n_newton,
+                 StepControl      &step_control)
+  {
+    const auto &points   = point_history.all_points();
+    std::size_t n_values = 0;
+    for (const PointHistory *point : points)
+      n_values += point->state.size() + 1;
+    AssertThrow(
+      c.solution.size() == solution.size() && c.point_values.size() == n_values,
+      ExcMessage("--resume: the checkpoint of step " + std::to_string(c.step) +
+                 " does not fit this scene (" +
+                 std::to_string(c.solution.size()) + " DoFs, this scene has " +
+                 std::to_string(solution.size()) +
+                 "): resume with the scene and settings that wrote it."));
+    std::copy(c.solution.begin(), c.solution.end(), solution.begin());
+    auto value = c.point_values.begin();
+    for (PointHistory *point : points)
+      {
+        for (double &x : point->state)
+          x = *value++;
+        point->active_stress = *value++;
+      }
+    time     = c.time;
+    step     = c.step;
+    n_newton = c.n_newton;
+    step_control.set_state({c.step_size, c.step_level, c.failures});
+    if (vtu_output)
+      vtu_output->set_records(c.pvd_records);
+  }
+
+  void
+  Solid::run(const bool resume)
   {
     std::cout << "sarcomere: " << discretisation.description() << ", "
               << discretisation.triangulation.n_active_cells() << " cells, "
               << discretisation.dof_handler.n_dofs() << " DoFs" << std::endl;
-    std::filesystem::create_directories(scene.output.directory);
-    const std::string statistics_file =
-      scene.output.directory + "/statistics.csv";
+    const std::string &directory = scene.output.directory;
+    std::filesystem::create_directories(directory);
+    const DirectoryLock lock(directory);
+    const std::string   statistics_file = directory + "/statistics.csv";
 
     Timer        wall_clock;
     StepControl  step_control(scene.time);
     unsigned int step     = 0;
     unsigned int n_newton = 0;
-    if (vtu_output)
-      vtu_output->write(0);
+    if (resume)
+      {
+        const Checkpoint c = read_newest_checkpoint(directory);
+        restore(c, step, n_newton, step_control);
+        statistics.resume(statistics_file, c.statistics_rows);
+        std::cout << "resuming at step " << step << ", t = " << time
+                  << std::endl;
+      }
+    else
+      {
+        // The folder holds the results of one run: this one.
+        for (const auto &entry : std::filesystem::directory_iterator(directory))
+          if (is_result_file(entry.path().filename().string()))
+            std::filesystem::remove(entry.path());
+        statistics.start(statistics_file);
+        if (vtu_output)
+          vtu_output->write(0);
+      }
     while (!step_control.finished(time))
       {
         const double       t_new  = step_control.next_time(time);
@@ -175,12 +271,19 @@ namespace sarcomere
         print_residuals(report.residuals);
         std::cout << std::endl;
 
-        statistics.add_row(statistics_row(step, report), statistics_file);
+        statistics.add_row(statistics_row(step, report));
         if (vtu_output &&
             (step % scene.output.interval == 0 || step_control.finished(time)))
           {
             TimerOutput::Scope timer_section(timer, "Output");
             vtu_output->write(step);
+          }
+        if (scene.output.checkpoint_interval > 0 &&
+            step % scene.output.checkpoint_interval == 0)
+          {
+            TimerOutput::Scope timer_section(timer, "Checkpoint");
+            write_checkpoint(directory,
+                             checkpoint(step, n_newton, step_control));
           }
       }
 

@@ -20,6 +20,7 @@ namespace sarcomere
     bool         write_vtu;
     unsigned int interval; // write a VTU every `interval` steps
     bool         print_timing;
+    unsigned int checkpoint_interval; // steps between checkpoints, 0: none
     std::vector<std::pair<std::string, Point<3>>> points; // labelled points
     std::vector<types::boundary_id> cavity_ids; // surfaces enclosing a cavity
     Point<3>                        cavity_base_point; // on the closing plane

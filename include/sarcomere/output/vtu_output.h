@@ -27,6 +27,18 @@ namespace sarcomere
     void
     write(const unsigned int step);
 
+    // The (time, file) entries of solution.pvd, for checkpoints.
+    const std::vector<std::pair<double, std::string>> &
+    records() const
+    {
+      return pvd_records;
+    }
+    void
+    set_records(const std::vector<std::pair<double, std::string>> &records)
+    {
+      pvd_records = records;
+    }
+
   private:
     const SolverAccess                         &access;
     std::vector<std::string>                    field_names;

@@ -1,4 +1,5 @@
-// statistics.csv: a header row, then one row per accepted step.
+// statistics.csv: a header row, then one row per accepted step, appended and
+// flushed as the run goes (a fault never loses the rows already written).
 #ifndef sarcomere_postprocessing_statistics_h
 #define sarcomere_postprocessing_statistics_h
 
@@ -17,14 +18,30 @@ namespace sarcomere
     {
       return names;
     }
-    // Appends a row and rewrites `file` (written to a temporary file first
-    // and renamed, so that an interrupted run leaves a complete table).
+
+    // Starts the table in `file`: the header alone.
     void
-    add_row(const std::vector<double> &values, const std::string &file);
+    start(const std::string &file);
+
+    // Continues the table of an interrupted run: keeps the header and its
+    // first `n_rows` rows, drops any later ones.
+    void
+    resume(const std::string &file, const unsigned int n_rows);
+
+    // Appends a row.
+    void
+    add_row(const std::vector<double> &values);
+
+    unsigned int
+    n_rows() const
+    {
+      return rows;
+    }
 
   private:
-    std::vector<std::string>         names;
-    std::vector<std::vector<double>> rows;
+    std::vector<std::string> names;
+    std::string              file;
+    unsigned int             rows = 0;
   };
 } // namespace sarcomere
 

@@ -17,9 +17,11 @@
 #include <sarcomere/postprocessing/tracked_points.h>
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/assembler.h>
+#include <sarcomere/solver/checkpoint.h>
 #include <sarcomere/solver/discretisation.h>
 #include <sarcomere/solver/nonlinear_solver.h>
 #include <sarcomere/solver/point_history.h>
+#include <sarcomere/solver/step_control.h>
 
 #include <memory>
 #include <vector>
@@ -37,9 +39,10 @@ namespace sarcomere
     void
     setup();
 
-    // The whole time loop with output. Call setup() first.
+    // The whole time loop with output; with `resume`, from the newest
+    // checkpoint in Output/Directory. Call setup() first.
     void
-    run();
+    run(const bool resume = false);
 
     // Solves for time t from the accepted state at the previous time. If
     // Newton converged, the step is accepted: the quadrature-point state is
@@ -102,6 +105,18 @@ namespace sarcomere
     point_positions() const;
 
   private:
+    // Everything needed to continue the run from this accepted step, and
+    // back.
+    Checkpoint
+    checkpoint(const unsigned int step,
+               const unsigned int n_newton,
+               const StepControl &step_control) const;
+    void
+    restore(const Checkpoint &checkpoint,
+            unsigned int     &step,
+            unsigned int     &n_newton,
+            StepControl      &step_control);
+
     // The columns of statistics.csv and a row of them for the accepted
     // state.
     std::vector<std::string>

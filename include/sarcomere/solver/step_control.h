@@ -42,6 +42,26 @@ namespace sarcomere
       return dt;
     }
 
+    // Everything the control remembers, for checkpoints.
+    struct State
+    {
+      double       dt;
+      unsigned int level;
+      unsigned int failures;
+    };
+    State
+    state() const
+    {
+      return {dt, level, failures};
+    }
+    void
+    set_state(const State &state)
+    {
+      dt       = state.dt;
+      level    = state.level;
+      failures = state.failures;
+    }
+
   private:
     const TimeParameters &parameters;
     double                dt;

@@ -1,0 +1,56 @@
+// Checkpoints: everything a run needs to continue as if it had never
+// stopped, in a Boost binary archive (doubles bit for bit). Written
+// atomically every Output/Checkpoint interval steps; the newest two are
+// kept, and resuming takes the newest one that reads back whole.
+#ifndef sarcomere_solver_checkpoint_h
+#define sarcomere_solver_checkpoint_h
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sarcomere
+{
+  struct Checkpoint
+  {
+    unsigned int        step       = 0;
+    double              time       = 0;
+    unsigned int        n_newton   = 0;
+    double              step_size  = 0; // the step control's state
+    unsigned int        step_level = 0;
+    unsigned int        failures   = 0;
+    unsigned int        statistics_rows = 0;
+    std::vector<double> solution;
+    // Per quadrature point, in the order of the point history: the active
+    // law's state, then the committed sigma1D.
+    std::vector<double>                         point_values;
+    std::vector<std::pair<double, std::string>> pvd_records;
+    // Named state of further models (e.g. a circulation), saved and restored
+    // by whoever owns it.
+    std::map<std::string, std::vector<double>> extra;
+
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int /*version*/)
+    {
+      archive &step &time &n_newton &step_size &step_level &failures
+        &statistics_rows &solution &point_values &pvd_records &extra;
+    }
+  };
+
+  // Writes directory/checkpoint-STEP.bin and removes all but the newest two.
+  void
+  write_checkpoint(const std::string &directory, const Checkpoint &checkpoint);
+
+  // The newest checkpoint in `directory` that reads back whole; throws if
+  // there is none.
+  Checkpoint
+  read_newest_checkpoint(const std::string &directory);
+
+  // The checkpoint files in `directory`, oldest first.
+  std::vector<std::string>
+  checkpoint_files(const std::string &directory);
+} // namespace sarcomere
+
+#endif
