@@ -170,6 +170,12 @@ main()
   run_case("relative tolerance of one",
            good_scene,
            "--set \"Nonlinear solver/Relative tolerance=1\"");
+  // A valid scene that fails at run time writes into a folder of its own:
+  // a run that passes its input checks replaces the results in its folder.
+  run_case(
+    "a load that inverts the elements",
+    good_scene,
+    "--set \"Boundary conditions/Pressure=50*t\" --set Output/Directory=results_inverting");
   run_case("unknown override", good_scene, "--set Mesh/Colour=red");
   run_case("override out of range", good_scene, "--set \"Time/Time step=-1\"");
   // Command line.

@@ -14,8 +14,9 @@
 
 namespace
 {
-  const std::string scene = std::string(SARCOMERE_SOURCE_DIR) + "/tests/beam_twitch_coarse.prm";
-  const std::string exe   = SARCOMERE_EXECUTABLE;
+  const std::string scene =
+    std::string(SARCOMERE_SOURCE_DIR) + "/tests/beam_twitch_coarse.prm";
+  const std::string exe = SARCOMERE_EXECUTABLE;
 
   std::string
   read(const std::string &file)
@@ -44,8 +45,9 @@ namespace
   void
   kill_when(const std::string &command, const std::string &file)
   {
-    shell(command + " & pid=$!; while [ ! -e " + file +
-          " ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -9 $pid; wait $pid");
+    shell(
+      command + " & pid=$!; while [ ! -e " + file +
+      " ] && kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -9 $pid; wait $pid");
   }
 
   // Whether solution.pvd and each VTU file it names end as complete XML.
@@ -56,11 +58,12 @@ namespace
     if (pvd.find("</VTKFile>") == std::string::npos)
       return false;
     for (std::size_t at = pvd.find("file=\""); at != std::string::npos;
-         at = pvd.find("file=\"", at + 1))
+         at             = pvd.find("file=\"", at + 1))
       {
-        const std::size_t end  = pvd.find('"', at + 6);
-        const std::string name = pvd.substr(at + 6, end - at - 6);
-        if (read(directory + "/" + name).find("</VTKFile>") == std::string::npos)
+                    const std::size_t end  = pvd.find('"', at + 6);
+                    const std::string name = pvd.substr(at + 6, end - at - 6);
+                    if (read(directory + "/" + name).find("</VTKFile>") ==
+            std::string::npos)
           return false;
       }
     return true;
@@ -73,92 +76,124 @@ main()
   LogInitializer log;
   shell(run("full", "--set \"Output/Write VTU=false\""));
   const std::string full = read("full/statistics.csv");
-  deallog << "uninterrupted run: " << std::count(full.begin(), full.end(), '\n') - 1
-          << " rows" << std::endl;
+  deallog << "uninterrupted run: "
+          << std::count(full.begin(), full.end(), '\n') - 1 << " rows"
+          << std::endl;
 
   // kill -9 once the checkpoint of step 50 exists, then resume.
-  kill_when(run("killed", "--set \"Output/Write VTU=false\""), "killed/checkpoint-00050.bin");
-  const int resumed = shell(run("killed", "--set \"Output/Write VTU=false\" --resume"));
-  deallog << "killed and resumed: exit status " << resumed << ", statistics.csv "
-          << (read("killed/statistics.csv") == full ? "identical" : "DIFFERENT") << std::endl;
+  kill_when(run("killed", "--set \"Output/Write VTU=false\""),
+            "killed/checkpoint-00050.bin");
+  const int resumed =
+    shell(run("killed", "--set \"Output/Write VTU=false\" --resume"));
+  deallog << "killed and resumed: exit status " << resumed
+          << ", statistics.csv "
+          << (read("killed/statistics.csv") == full ? "identical" : "DIFFERENT")
+          << std::endl;
 
   // A run that ended at t = 0.3, continued to the end time of the scene.
-  shell(run("extended", "--set \"Output/Write VTU=false\" --set \"Time/End time=0.3\""));
+  shell(run("extended",
+            "--set \"Output/Write VTU=false\" --set \"Time/End time=0.3\""));
   shell(run("extended", "--set \"Output/Write VTU=false\" --resume"));
   deallog << "ended early and resumed: statistics.csv "
-          << (read("extended/statistics.csv") == full ? "identical" : "DIFFERENT")
+          << (read("extended/statistics.csv") == full ? "identical" :
+                                                        "DIFFERENT")
           << std::endl;
 
   // The newest checkpoint damaged: the one before it is taken.
-  shell(run("damaged", "--set \"Output/Write VTU=false\" --set \"Time/End time=0.3\""));
+  shell(run("damaged",
+            "--set \"Output/Write VTU=false\" --set \"Time/End time=0.3\""));
   shell("truncate -s 100 damaged/checkpoint-00060.bin");
   std::string output;
-  const int   damaged =
-    run_sarcomere(scene + " --set Output/Directory=damaged --set \"Output/Checkpoint interval=10\""
-                          " --set \"Output/Write VTU=false\" --resume",
-                  output);
+  const int   damaged = run_sarcomere(
+    scene +
+      " --set Output/Directory=damaged --set \"Output/Checkpoint interval=10\""
+        " --set \"Output/Write VTU=false\" --resume",
+    output);
   deallog << "newest checkpoint damaged: exit status " << damaged
-          << (output.find("resuming at step 50") != std::string::npos ? ", resumed at step 50" :
-                                                                        ", NOT at step 50")
+          << (output.find("resuming at step 50") != std::string::npos ?
+                ", resumed at step 50" :
+                ", NOT at step 50")
           << ", statistics.csv "
-          << (read("damaged/statistics.csv") == full ? "identical" : "DIFFERENT") << std::endl;
+          << (read("damaged/statistics.csv") == full ? "identical" :
+                                                       "DIFFERENT")
+          << std::endl;
 
   // Kills during output, at different moments.
   bool all_complete = true;
-  for (const std::string &file : {"solution-00003.vtu", "solution-00017.vtu", "solution-00042.vtu",
+  for (const std::string &file : {"solution-00003.vtu",
+                                  "solution-00017.vtu",
+                                  "solution-00042.vtu",
                                   "checkpoint-00070.bin"})
     {
       std::filesystem::remove_all("output_killed");
-      kill_when(run("output_killed", "--set \"Output/Write VTU=true\""), "output_killed/" + file);
+      kill_when(run("output_killed", "--set \"Output/Write VTU=true\""),
+                "output_killed/" + file);
       all_complete = all_complete && complete_output("output_killed");
     }
-  deallog << "killed during output four times: solution.pvd and its VTU files complete: "
-          << (all_complete ? "yes" : "NO") << std::endl;
+  deallog
+    << "killed during output four times: solution.pvd and its VTU files complete: "
+    << (all_complete ? "yes" : "NO") << std::endl;
 
   // A second run into a folder in use, and a re-run into a used folder.
-  shell(run("busy", "--set \"Output/Write VTU=false\" --set \"Time/End time=0.01\""));
+  shell(run("busy",
+            "--set \"Output/Write VTU=false\" --set \"Time/End time=0.01\""));
   shell("touch busy/solution-00999.vtu");
   write_file("second.sh",
-             run("busy", "--set \"Time/End time=0.01\"") + " > second.log 2>&1\n");
+             run("busy", "--set \"Time/End time=0.01\"") +
+               " > second.log 2>&1\n");
   shell("flock busy/.sarcomere.lock bash second.sh; echo $? > second.status");
   deallog << "second run while the folder is locked: exit status "
-          << Utilities::trim(read("second.status")) << ", message names the folder: "
-          << (read("second.log").find("Another run is writing into Output/Directory busy") !=
+          << Utilities::trim(read("second.status"))
+          << ", message names the folder: "
+          << (read("second.log")
+                    .find(
+                      "Another run is writing into Output/Directory busy") !=
                   std::string::npos ?
                 "yes" :
                 "NO")
           << std::endl;
-  shell(run("busy", "--set \"Output/Write VTU=false\" --set \"Time/End time=0.01\""));
+  shell(run("busy",
+            "--set \"Output/Write VTU=false\" --set \"Time/End time=0.01\""));
   deallog << "re-run: the earlier run's solution-00999.vtu removed: "
-          << (std::filesystem::exists("busy/solution-00999.vtu") ? "NO" : "yes") << std::endl;
+          << (std::filesystem::exists("busy/solution-00999.vtu") ? "NO" : "yes")
+          << std::endl;
 
   // Writes that fail (here: a file-size limit, as a full disk would): the
   // run stops naming the file, and what it wrote before stays complete.
-  shell("ulimit -f 16; trap \"\" XFSZ; " + exe + " " + scene +
-        " --set Output/Directory=full_disk --set \"Mesh/Subdivisions=40, 4, 4\""
-        " --set \"Time/End time=0.02\" --set \"Output/Write VTU=true\" > full_disk.log 2>&1;"
-        " echo $? > full_disk.status");
+  shell(
+    "ulimit -f 16; trap \"\" XFSZ; " + exe + " " + scene +
+    " --set Output/Directory=full_disk --set \"Mesh/Subdivisions=40, 4, 4\""
+    " --set \"Time/End time=0.02\" --set \"Output/Write VTU=true\" > full_disk.log 2>&1;"
+    " echo $? > full_disk.status");
   const auto message = [](const std::string &log_text) {
     const std::size_t at = log_text.find("sarcomere: error");
-    return at == std::string::npos ? std::string("NONE\n") : log_text.substr(at);
+    return at == std::string::npos ? std::string("NONE\n") :
+                                     log_text.substr(at);
   };
   bool leftovers = false;
   for (const auto &entry : std::filesystem::directory_iterator("full_disk"))
-    leftovers = leftovers || entry.path().string().find(".tmp.") != std::string::npos;
-  deallog << "VTU write error: exit status " << Utilities::trim(read("full_disk.status"))
-          << ", " << message(read("full_disk.log"))
-          << "temporary files left: " << (leftovers ? "YES" : "no") << std::endl;
-  shell("ulimit -f 1; trap \"\" XFSZ; " + exe + " " + scene +
-        " --set Output/Directory=full_statistics --set \"Output/Write VTU=false\"" +
-        " > full_statistics.log 2>&1; echo $? > full_statistics.status");
+    leftovers =
+      leftovers || entry.path().string().find(".tmp.") != std::string::npos;
+  deallog << "VTU write error: exit status "
+          << Utilities::trim(read("full_disk.status")) << ", "
+          << message(read("full_disk.log"))
+          << "temporary files left: " << (leftovers ? "YES" : "no")
+          << std::endl;
+  shell(
+    "ulimit -f 1; trap \"\" XFSZ; " + exe + " " + scene +
+    " --set Output/Directory=full_statistics --set \"Output/Write VTU=false\"" +
+    " > full_statistics.log 2>&1; echo $? > full_statistics.status");
   const std::string rows = read("full_statistics/statistics.csv");
   deallog << "statistics.csv write error: exit status "
           << Utilities::trim(read("full_statistics.status")) << ", "
           << message(read("full_statistics.log")) << "rows kept "
-          << std::count(rows.begin(), rows.end(), '\n') - 1 << ", each complete and equal to "
-          << "the uninterrupted run's: " << (full.rfind(rows, 0) == 0 ? "yes" : "NO") << std::endl;
+          << std::count(rows.begin(), rows.end(), '\n') - 1
+          << ", each complete and equal to "
+          << "the uninterrupted run's: "
+          << (full.rfind(rows, 0) == 0 ? "yes" : "NO") << std::endl;
 
-  const int none = run_sarcomere(scene + " --set Output/Directory=empty --resume", output);
+  const int none =
+    run_sarcomere(scene + " --set Output/Directory=empty --resume", output);
   deallog << "resume without checkpoints: exit status " << none << std::endl
           << output << std::endl;
 }

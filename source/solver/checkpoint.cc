@@ -1,8 +1,13 @@
 #include <deal.II/base/exceptions.h>
+
 #include <deal.II/base/utilities.h>
 
 #include <sarcomere/solver/checkpoint.h>
 #include <sarcomere/utilities/output_file.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -10,10 +15,6 @@
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/utility.hpp>
 #include <boost/serialization/vector.hpp>
-
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
 
 namespace sarcomere
 {
@@ -46,7 +47,8 @@ namespace sarcomere
   write_checkpoint(const std::string &directory, const Checkpoint &checkpoint)
   {
     const std::string file = directory + "/checkpoint-" +
-                             Utilities::int_to_string(checkpoint.step, 5) + ".bin";
+                             Utilities::int_to_string(checkpoint.step, 5) +
+                             ".bin";
     write_file_atomically(file, [&](std::ostream &out) {
       boost::archive::binary_oarchive archive(out);
       archive << checkpoint << end_mark;
@@ -65,7 +67,7 @@ namespace sarcomere
       {
         try
           {
-            std::ifstream in(*file, std::ios::binary);
+            std::ifstream                   in(*file, std::ios::binary);
             boost::archive::binary_iarchive archive(in);
             Checkpoint                      checkpoint;
             std::string                     mark;
@@ -78,10 +80,11 @@ namespace sarcomere
         problems += " " + *file;
       }
     AssertThrow(false,
-                ExcMessage("--resume: Output/Directory " + directory +
-                           " holds no readable checkpoint" +
-                           (problems.empty() ? "" : " (unreadable:" + problems + ")") +
-                           "; set Output/Checkpoint interval > 0 to write them."));
+                ExcMessage(
+                  "--resume: Output/Directory " + directory +
+                  " holds no readable checkpoint" +
+                  (problems.empty() ? "" : " (unreadable:" + problems + ")") +
+                  "; set Output/Checkpoint interval > 0 to write them."));
     return {};
   }
 } // namespace sarcomere

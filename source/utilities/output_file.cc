@@ -21,7 +21,8 @@ namespace sarcomere
     std::string
     system_error()
     {
-      return errno != 0 ? std::string(": ") + std::strerror(errno) : std::string();
+      return errno != 0 ? std::string(": ") + std::strerror(errno) :
+                          std::string();
     }
 
     // Flushes the file (or folder) `path` to the disk.
@@ -42,10 +43,9 @@ namespace sarcomere
                         const std::function<void(std::ostream &)> &write)
   {
     // A name of this process alone: concurrent writers never share it.
-    const std::string temporary =
-      path + ".tmp." + std::to_string(::getpid());
-    errno = 0;
-    bool ok = false;
+    const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+    errno                       = 0;
+    bool ok                     = false;
     try
       {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
@@ -75,7 +75,8 @@ namespace sarcomere
                                " (is the disk full?); the earlier file, if "
                                "any, is unchanged."));
       }
-    const std::string folder = std::filesystem::path(path).parent_path().string();
+    const std::string folder =
+      std::filesystem::path(path).parent_path().string();
     sync(folder.empty() ? "." : folder);
   }
 
@@ -115,7 +116,8 @@ namespace sarcomere
         descriptor = -1;
         AssertThrow(false,
                     ExcMessage("Another run is writing into Output/Directory " +
-                               directory + ": choose another folder or wait "
+                               directory +
+                               ": choose another folder or wait "
                                "for it to end."));
       }
   }

@@ -14,12 +14,12 @@ namespace sarcomere
 {
   struct Checkpoint
   {
-    unsigned int        step       = 0;
-    double              time       = 0;
-    unsigned int        n_newton   = 0;
-    double              step_size  = 0; // the step control's state
-    unsigned int        step_level = 0;
-    unsigned int        failures   = 0;
+    unsigned int        step            = 0;
+    double              time            = 0;
+    unsigned int        n_newton        = 0;
+    double              step_size       = 0; // the step control's state
+    unsigned int        step_level      = 0;
+    unsigned int        failures        = 0;
     unsigned int        statistics_rows = 0;
     std::vector<double> solution;
     // Per quadrature point, in the order of the point history: the active
