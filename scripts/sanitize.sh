@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# Builds sarcomere with AddressSanitizer (including LeakSanitizer) and
+# UndefinedBehaviorSanitizer in a separate build directory and runs the whole
+# test suite there. deal.II and the libraries below it are the uninstrumented
+# release packages; the sanitizers instrument sarcomere_lib, the executable
+# and the test programs.
+#   scripts/sanitize.sh [BUILD_DIR]     (default build-sanitize)
+# Prints how long the build and the tests took; fails if a test fails or if
+# any sanitizer report was written (also by a `sarcomere` run inside a test).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source_dir=$(pwd)
+build=${1:-build-sanitize}
+jobs=${JOBS:-$(nproc)}
+
+flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+
+# Every report goes to a file of its own in $logs (NAME.PID), so that a report
+# of a `sarcomere` run through popen() by a test cannot go unnoticed.
+mkdir -p "$build"
+logs=$(cd "$build" && pwd)/sanitizer-reports
+rm -rf "$logs"
+mkdir -p "$logs"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:check_initialization_order=1:log_path=$logs/asan"
+export LSAN_OPTIONS="suppressions=$source_dir/scripts/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan"
+
+start=$SECONDS
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="$flags" \
+  -DCMAKE_SHARED_LINKER_FLAGS="$flags"
+cmake --build "$build" -j"$jobs"
+# The test programs are EXCLUDE_FROM_ALL targets (deal.II's
+# DEAL_II_PICKUP_TESTS) that ctest would build one by one; build them here so
+# that the test time below is the time the tests run.
+mapfile -t test_targets < <(cmake --build "$build" --target help |
+  sed -n 's/^\.\.\. \(tests\.[A-Za-z0-9_]*\.release\)$/\1/p')
+if [ ${#test_targets[@]} -gt 0 ]; then
+  cmake --build "$build" -j"$jobs" --target "${test_targets[@]}"
+fi
+build_time=$((SECONDS - start))
+
+# The sanitizer runtime must really be in what the tests run.
+check_instrumented() {
+  if ! ldd "$1" | grep -q libasan || ! ldd "$1" | grep -q libubsan ||
+    ! nm -D "$1" | grep -q __asan_report; then
+    echo "sanitize.sh: $1 is not instrumented" >&2
+    exit 1
+  fi
+}
+check_instrumented "$build/sarcomere"
+check_instrumented "$build/libsarcomere_lib.so"
+n_programs=0
+while IFS= read -r program; do
+  check_instrumented "$program"
+  n_programs=$((n_programs + 1))
+done < <(find "$build/tests" -type f -name '*.release' -perm -u+x)
+echo "sanitize.sh: sarcomere, sarcomere_lib and $n_programs test programs are instrumented"
+
+start=$SECONDS
+status=0
+(cd "$build" && ctest -j"$jobs" --output-on-failure) || status=$?
+test_time=$((SECONDS - start))
+
+reports=$(find "$logs" -type f | sort)
+if [ -n "$reports" ]; then
+  for r in $reports; do
+    echo "==== sanitizer report $r"
+    cat "$r"
+  done
+  status=1
+fi
+
+echo "sanitize.sh: build ${build_time} s, tests ${test_time} s"
+if [ $status -ne 0 ]; then
+  echo "sanitize.sh: FAILED (failing tests or sanitizer reports above)" >&2
+fi
+exit $status
