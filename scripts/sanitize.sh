@@ -25,8 +25,15 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:check_initialization_order=
 export LSAN_OPTIONS="suppressions=$source_dir/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan"
 
+# Ninja if there is one: it builds the test programs in parallel, where the
+# Makefiles' top level builds one target after the other.
+generator=()
+if [ ! -f "$build/CMakeCache.txt" ] && command -v ninja >/dev/null; then
+  generator=(-G Ninja)
+fi
+
 start=$SECONDS
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release \
+cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="$flags" \
   -DCMAKE_SHARED_LINKER_FLAGS="$flags"
@@ -35,7 +42,7 @@ cmake --build "$build" -j"$jobs"
 # DEAL_II_PICKUP_TESTS) that ctest would build one by one; build them here so
 # that the test time below is the time the tests run.
 mapfile -t test_targets < <(cmake --build "$build" --target help |
-  sed -n 's/^\.\.\. \(tests\.[A-Za-z0-9_]*\.release\)$/\1/p')
+  sed -n 's/^\(\.\.\. \)\{0,1\}\(tests\.[A-Za-z0-9_]*\.release\)\(: .*\)\{0,1\}$/\2/p')
 if [ ${#test_targets[@]} -gt 0 ]; then
   cmake --build "$build" -j"$jobs" --target "${test_targets[@]}"
 fi
@@ -43,8 +50,11 @@ build_time=$((SECONDS - start))
 
 # The sanitizer runtime must really be in what the tests run.
 check_instrumented() {
-  if ! ldd "$1" | grep -q libasan || ! ldd "$1" | grep -q libubsan ||
-    ! nm -D "$1" | grep -q __asan_report; then
+  local libraries symbols
+  libraries=$(ldd "$1")
+  symbols=$(nm -D "$1")
+  if ! grep -q libasan <<<"$libraries" || ! grep -q libubsan <<<"$libraries" ||
+    ! grep -q __asan_init <<<"$symbols"; then
     echo "sanitize.sh: $1 is not instrumented" >&2
     exit 1
   fi
