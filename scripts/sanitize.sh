@@ -23,7 +23,10 @@ rm -rf "$logs"
 mkdir -p "$logs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:check_initialization_order=1:log_path=$logs/asan"
 export LSAN_OPTIONS="suppressions=$source_dir/scripts/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan"
+# UBSan ignores log_path next to ASan (GCC 12): its reports go to stderr, and
+# abort_on_error makes a `sarcomere` run inside a test end by a signal, which
+# no expected output has as its exit status; the outputs are searched below.
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:abort_on_error=1"
 
 # Ninja if there is one: it builds the test programs in parallel, where the
 # Makefiles' top level builds one target after the other.
@@ -46,6 +49,13 @@ mapfile -t test_targets < <(cmake --build "$build" --target help |
 if [ ${#test_targets[@]} -gt 0 ]; then
   cmake --build "$build" -j"$jobs" --target "${test_targets[@]}"
 fi
+# deal.II's run_test.cmake relinks a test program whose interrupt_guard.cc
+# is in place (a test that has not finished yet) and restores a guard kept as
+# interrupt_guard.cc_bck (a finished test) without rebuilding anything: mark
+# the programs just built as finished, so that ctest does not link them again.
+for guard in "$build"/tests/*/interrupt_guard.cc; do
+  if [ -e "$guard" ]; then mv "$guard" "${guard}_bck"; fi
+done
 build_time=$((SECONDS - start))
 
 # The sanitizer runtime must really be in what the tests run.
@@ -68,15 +78,22 @@ while IFS= read -r program; do
 done < <(find "$build/tests" -type f -name '*.release' -perm -u+x)
 echo "sanitize.sh: sarcomere, sarcomere_lib and $n_programs test programs are instrumented"
 
+# A test whose output is up to date is not run again: remove the outputs.
+rm -f "$build"/tests/*/output "$build"/tests/*/failing_output
 start=$SECONDS
 status=0
 (cd "$build" && ctest -j"$jobs" --output-on-failure) || status=$?
 test_time=$((SECONDS - start))
 
-reports=$(find "$logs" -type f | sort)
-if [ -n "$reports" ]; then
-  for r in $reports; do
-    echo "==== sanitizer report $r"
+mapfile -t reports < <(
+  find "$logs" -type f
+  grep -lE "runtime error:|ERROR: (Address|Leak|UndefinedBehavior)Sanitizer" \
+    "$build"/tests/*/output "$build"/tests/*/failing_output \
+    "$build"/tests/*/stdout 2>/dev/null
+)
+if [ ${#reports[@]} -gt 0 ]; then
+  for r in "${reports[@]}"; do
+    echo "==== sanitizer report in $r"
     cat "$r"
   done
   status=1
