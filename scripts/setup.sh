@@ -7,7 +7,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 action=${1:-run}
 
-packages=(cmake make g++ perl ccache numdiff clang-format libdeal.ii-dev)
+# OpenBLAS replaces the reference BLAS under MUMPS and UMFPACK (3-5 times
+# faster factorisations); openmpi-bin provides mpirun.
+packages=(cmake make g++ perl ccache numdiff clang-format libdeal.ii-dev
+  libopenblas0-pthread openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -29,6 +32,10 @@ case $action in
     build/sarcomere prm/default.prm
     ;;
   test)
+    # The MPI tests run mpirun, which OpenMPI refuses as root unless told.
+    if [ "$(id -u)" -eq 0 ]; then
+      export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    fi
     cd build
     ctest -j"$jobs" --output-on-failure
     ;;

@@ -1,17 +1,20 @@
 // sarcomere: active contraction of heart muscle.
-//   sarcomere scene.prm [--set "Subsection/Entry=value"]...
+//   [mpirun -np N] sarcomere scene.prm [--set "Subsection/Entry=value"]...
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
 
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/solid.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <new>
 
 namespace
 {
   const char *usage =
-    "usage: sarcomere SCENE.prm [--set \"Subsection/Entry=value\"]...\n"
+    "usage: [mpirun -np N] sarcomere SCENE.prm [--set "
+    "\"Subsection/Entry=value\"]...\n"
     "       sarcomere SCENE.prm --resume [--set ...]\n"
     "       sarcomere --print-parameters\n"
     "       sarcomere --help\n"
@@ -29,12 +32,14 @@ int
 main(int argc, char **argv)
 {
   using namespace sarcomere;
+  // The command line and the scene first: input errors need no MPI.
+  Scene scene;
+  bool  resume = false;
   try
     {
       std::string              scene_file;
       bool                     have_scene = false;
       std::vector<std::string> overrides;
-      bool                     resume = false;
       for (int i = 1; i < argc; ++i)
         {
           const std::string arg = argv[i];
@@ -45,7 +50,6 @@ main(int argc, char **argv)
             }
           else if (arg == "--print-parameters")
             {
-              Scene            scene;
               ParameterHandler prm;
               scene.declare_parameters(prm);
               prm.print_parameters(std::cout, ParameterHandler::Text);
@@ -78,27 +82,51 @@ main(int argc, char **argv)
           std::cerr << usage;
           return 2;
         }
-
-      Scene scene;
       scene.read(scene_file, overrides);
+    }
+  catch (const std::exception &exc)
+    {
+      std::cerr << "sarcomere: error: " << error_message(exc) << std::endl;
+      return 1;
+    }
+
+  // Started without mpirun, OpenMPI would launch a daemon for the single
+  // process; it needs none.
+  if (std::getenv("OMPI_COMM_WORLD_SIZE") == nullptr)
+    setenv("OMPI_MCA_ess_singleton_isolated", "true", 0);
+  // Threads share the cores of a node among the MPI ranks on it.
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv);
+  const unsigned int rank    = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  // An error on one rank ends every rank: the others may wait for it in a
+  // collective call.
+  const auto fail = [&](const std::string &message) {
+    if (rank == 0 || n_ranks == 1)
+      std::cerr << "sarcomere: error: " << message << std::endl;
+    else
+      std::cerr << "sarcomere (rank " << rank << "): error: " << message
+                << std::endl;
+    if (n_ranks > 1)
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    return 1;
+  };
+  try
+    {
       Solid solid(scene);
       solid.setup();
       solid.run(resume);
     }
   catch (const std::bad_alloc &)
     {
-      std::cerr << "sarcomere: error: out of memory: the mesh or the linear "
-                   "solver needs more memory than this machine can give. "
-                   "Use a coarser mesh (Mesh/Subdivisions, Mesh/Global "
-                   "refinements, or a coarser Mesh/File name) or a lower "
-                   "Finite element/Polynomial degree."
-                << std::endl;
-      return 1;
+      return fail("out of memory: the mesh or the linear solver needs more "
+                  "memory than this machine can give. Use a coarser mesh "
+                  "(Mesh/Subdivisions, Mesh/Global refinements, or a coarser "
+                  "Mesh/File name), a lower Finite element/Polynomial degree, "
+                  "or Linear solver/Type = iterative.");
     }
   catch (const std::exception &exc)
     {
-      std::cerr << "sarcomere: error: " << error_message(exc) << std::endl;
-      return 1;
+      return fail(error_message(exc));
     }
   return 0;
 }

@@ -22,6 +22,7 @@ namespace sarcomere
     BoundaryConditionParameters::declare_parameters(prm);
     TimeParameters::declare_parameters(prm);
     nonlinear_solver.declare_parameters(prm);
+    LinearSolverParameters::declare_parameters(prm);
     OutputParameters::declare_parameters(prm);
   }
 
@@ -39,11 +40,15 @@ namespace sarcomere
     boundary_conditions.check_times =
       sample_times(time.end_time, time.time_step);
     nonlinear_solver.parse_parameters(prm);
+    linear_solver.parse_parameters(prm);
     output.parse_parameters(prm);
 
     // Refuse a generated mesh too large for the memory before anything is
     // allocated (a Gmsh file is checked when it has been read).
     mesh.finite_element_degree = finite_element.degree;
+    // Type = automatic turns iterative long before the direct solver's
+    // fill-in outgrows the memory.
+    mesh.direct_solver = linear_solver.type == LinearSolverType::direct;
     mesh.check_memory();
 
     AssertThrow(materials.incompressibility != Incompressibility::exact ||

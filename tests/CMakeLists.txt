@@ -5,6 +5,9 @@ set(TEST_TIME_LIMIT 900)
 include_directories(${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(SARCOMERE_EXECUTABLE="$<TARGET_FILE:sarcomere>"
                         SARCOMERE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# NAME.mpirun=2.output runs NAME under mpirun; a 2-core machine needs
+# --oversubscribe for more ranks than free cores.
+set(DEAL_II_MPIEXEC_PREFLAGS ${DEAL_II_MPIEXEC_PREFLAGS} --oversubscribe)
 deal_ii_pickup_tests()
 
 # doc/parameters.md must be the reference the build writes.

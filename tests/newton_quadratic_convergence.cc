@@ -1,4 +1,6 @@
-// KINSOL with the AD Jacobian converges quadratically on Land 2015 Problem 1
+// KINSOL with the AD Jacobian rebuilt at every iterate (Nonlinear solver/
+// Jacobian update = every iteration) converges quadratically on Land 2015
+// Problem 1
 // (coarse mesh, the load in five steps): the estimated order
 // q_k = log(r_{k+1}/r_k) / log(r_k/r_{k-1}) of the residual max-norms r_k
 // approaches 2 in the last iterations above round-off.
@@ -18,12 +20,14 @@ main()
   LogInitializer log(2);
   Scene          scene;
   scene.read(std::string(SARCOMERE_SOURCE_DIR) + "/prm/land2015_problem1.prm",
-             {"Mesh/Subdivisions=10, 1, 1", "Output/Print timing=false"});
+             {"Mesh/Subdivisions=10, 1, 1",
+              "Output/Print timing=false",
+              "Nonlinear solver/Jacobian update=every iteration"});
   // The strategy in effect after parsing (deal.II 9.4 re-sets it from the
   // KINSOL entries): plain Newton, the measured faster choice.
   deallog << "KINSOL strategy: "
           << (scene.nonlinear_solver.kinsol.strategy ==
-                  SUNDIALS::KINSOL<Vector<double>>::AdditionalData::newton ?
+                  SUNDIALS::KINSOL<VectorType>::AdditionalData::newton ?
                 "newton" :
                 "NOT newton")
           << std::endl;

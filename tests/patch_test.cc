@@ -37,7 +37,7 @@ check(const std::string &name, const std::string &settings)
   // Start Newton away from the solution: a random interior displacement.
   std::mt19937                           rng(3);
   std::uniform_real_distribution<double> uniform(-0.01, 0.01);
-  for (auto &value : solid.get_solution())
+  for (auto &&value : solid.get_solution())
     value = uniform(rng);
   solid.get_zero_constraints().set_zero(solid.get_solution());
   const NewtonReport report = solid.solve_time_step(1.0);

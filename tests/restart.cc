@@ -160,11 +160,14 @@ main()
 
   // Writes that fail (here: a file-size limit, as a full disk would): the
   // run stops naming the file, and what it wrote before stays complete.
-  shell(
-    "ulimit -f 16; trap \"\" XFSZ; " + exe + " " + scene +
-    " --set Output/Directory=full_disk --set \"Mesh/Subdivisions=40, 4, 4\""
-    " --set \"Time/End time=0.02\" --set \"Output/Write VTU=true\" > full_disk.log 2>&1;"
-    " echo $? > full_disk.status");
+  // The limit applies inside the parentheses only; the log leaves through a
+  // pipe. (PMIX_MCA_gds=hash: MPI's process manager keeps its store in
+  // memory, not in files that the limit would cut.)
+  shell("(ulimit -f 16; export PMIX_MCA_gds=hash; trap \"\" XFSZ; " + exe +
+        " " + scene +
+        " --set Output/Directory=full_disk --set \"Mesh/Subdivisions=40, 4, "
+        "4\" --set \"Time/End time=0.02\" --set \"Output/Write VTU=true\" "
+        "2>&1; echo $? > full_disk.status) | cat > full_disk.log");
   const auto message = [](const std::string &log_text) {
     const std::size_t at = log_text.find("sarcomere: error");
     return at == std::string::npos ? std::string("NONE\n") :
@@ -179,10 +182,11 @@ main()
           << message(read("full_disk.log"))
           << "temporary files left: " << (leftovers ? "YES" : "no")
           << std::endl;
-  shell(
-    "ulimit -f 1; trap \"\" XFSZ; " + exe + " " + scene +
-    " --set Output/Directory=full_statistics --set \"Output/Write VTU=false\"" +
-    " > full_statistics.log 2>&1; echo $? > full_statistics.status");
+  shell("(ulimit -f 1; export PMIX_MCA_gds=hash; trap \"\" XFSZ; " + exe + " " +
+        scene +
+        " --set Output/Directory=full_statistics --set \"Output/Write "
+        "VTU=false\" 2>&1; echo $? > full_statistics.status) | cat > "
+        "full_statistics.log");
   const std::string rows = read("full_statistics/statistics.csv");
   deallog << "statistics.csv write error: exit status "
           << Utilities::trim(read("full_statistics.status")) << ", "

@@ -36,30 +36,30 @@ check(const std::string &name,
   solid.setup();
 
   // A smooth, finite deformation (about 10% strain) as the linearisation point.
-  Vector<double>                        &u = solid.get_solution();
+  VectorType                            &u = solid.get_solution();
   std::mt19937                           rng(1);
   std::uniform_real_distribution<double> uniform(-1, 1);
-  for (auto &value : u)
+  for (auto &&value : u)
     value = 0.05 * uniform(rng);
   solid.get_zero_constraints().set_zero(u);
 
-  Vector<double> direction(u.size());
-  for (auto &value : direction)
+  VectorType direction = u;
+  for (auto &&value : direction)
     value = uniform(rng);
   solid.get_zero_constraints().set_zero(direction);
 
-  Vector<double> residual;
+  VectorType residual;
   solid.assemble(u, 1.0, &residual, &solid.get_system_matrix());
-  Vector<double> Kd(u.size());
+  VectorType Kd = u;
   solid.get_system_matrix().vmult(Kd, direction);
 
-  const double   h    = 1e-6;
-  Vector<double> plus = u, minus = u, r_plus, r_minus;
+  const double h    = 1e-6;
+  VectorType   plus = u, minus = u, r_plus, r_minus;
   plus.add(h, direction);
   minus.add(-h, direction);
   solid.assemble(plus, 1.0, &r_plus, nullptr);
   solid.assemble(minus, 1.0, &r_minus, nullptr);
-  Vector<double> fd = r_plus;
+  VectorType fd = r_plus;
   fd -= r_minus;
   fd /= 2 * h;
   fd -= Kd;

@@ -4,22 +4,36 @@
 #define sarcomere_tests_h
 
 #include <deal.II/base/logstream.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <memory>
 #include <string>
 
 using namespace dealii;
 
-// Opens `output` and attaches deallog to it, without the time-dependent
-// prefixes; numbers are printed with `digits` significant digits.
+// MPI (which the Trilinos linear algebra needs) for the life of a test.
+struct MPIInitializer
+{
+  int                              argc = 0;
+  char                           **argv = nullptr;
+  Utilities::MPI::MPI_InitFinalize mpi{argc, argv};
+};
+
+// Initialises MPI (unless `with_mpi` is false: a test that starts mpirun
+// itself must not be an MPI process), opens `output` and attaches deallog
+// to it, without the time-dependent prefixes; numbers are printed with
+// `digits` significant digits.
 struct LogInitializer
 {
-  explicit LogInitializer(const unsigned int digits = 6)
-    : file("output")
+  explicit LogInitializer(const unsigned int digits   = 6,
+                          const bool         with_mpi = true)
+    : mpi(with_mpi ? std::make_unique<MPIInitializer>() : nullptr)
+    , file("output")
   {
     deallog.precision(digits);
     deallog.attach(file, /*print_job_id=*/false);
@@ -29,7 +43,8 @@ struct LogInitializer
   {
     deallog.detach();
   }
-  std::ofstream file;
+  std::unique_ptr<MPIInitializer> mpi;
+  std::ofstream                   file;
 };
 
 // Runs the installed `sarcomere` executable with the given arguments and

@@ -37,6 +37,7 @@ namespace sarcomere
     BoundaryConditionParameters boundary_conditions;
     TimeParameters              time;
     NonlinearSolverParameters   nonlinear_solver;
+    LinearSolverParameters      linear_solver;
     OutputParameters            output;
 
     Scene()              = default;

@@ -202,7 +202,9 @@ namespace sarcomere
   } // namespace
 
   double
-  estimated_bytes_per_cell(const unsigned int degree, const bool simplex)
+  estimated_bytes_per_cell(const unsigned int degree,
+                           const bool         simplex,
+                           const bool         direct)
   {
     // Peak resident memory of one-step box runs (UMFPACK, deal.II 9.4,
     // Release): Q1 hexahedra 0.49 GB for 4096 cells and 1.97 GB for 13824
@@ -213,7 +215,10 @@ namespace sarcomere
     // solver grows faster than the number of cells, so these per-cell
     // figures, taken from small runs, are lower bounds for larger meshes:
     // a mesh refused with them cannot fit.
-    const double hexahedron = degree >= 2 ? 0.8e6 : 1.0e5;
+    // Without fill-in (FGMRES and AMG) the Jacobian, the AMG hierarchy and
+    // the quadrature-point history take about a fifth of that.
+    const double hexahedron =
+      (degree >= 2 ? 0.8e6 : 1.0e5) * (direct ? 1. : 0.2);
     return simplex ? hexahedron / 6 : hexahedron;
   }
 
@@ -243,7 +248,7 @@ namespace sarcomere
     if (finite_element_degree == 0)
       return;
     const double per_cell =
-      estimated_bytes_per_cell(finite_element_degree, simplex);
+      estimated_bytes_per_cell(finite_element_degree, simplex, direct_solver);
     const double needed = n_cells * per_cell;
     const double memory = physical_memory();
     if (needed <= memory)

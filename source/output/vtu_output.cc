@@ -1,3 +1,4 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_dgq.h>
 #include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/fe/fe_values.h>
@@ -41,9 +42,12 @@ namespace sarcomere
   void
   VTUOutput::write(const unsigned int step)
   {
-    const Scene          &scene = access.scene();
-    const Discretisation &d     = access.discretisation();
-    const Vector<double> &u     = access.solution();
+    const Scene          &scene   = access.scene();
+    const Discretisation &d       = access.discretisation();
+    const VectorType     &u       = access.solution();
+    const MPI_Comm        comm    = d.mpi_communicator;
+    const unsigned int    rank    = Utilities::MPI::this_mpi_process(comm);
+    const unsigned int    n_ranks = Utilities::MPI::n_mpi_processes(comm);
 
     // Cell averages of the quadrature-point fields (DG0).
     Vector<double>            cell_fields(cell_data_dof_handler.n_dofs());
@@ -57,9 +61,13 @@ namespace sarcomere
     std::vector<types::global_dof_index> cell_dofs(
       cell_data_fe->n_dofs_per_cell());
     Vector<double> average(field_names.size());
-    auto           data_cell = cell_data_dof_handler.begin_active();
-    for (const auto &cell : d.dof_handler.active_cell_iterators())
+    for (const auto &cell : d.owned_cells())
       {
+        const typename DoFHandler<3>::active_cell_iterator data_cell(
+          &d.triangulation,
+          cell->level(),
+          cell->index(),
+          &cell_data_dof_handler);
         fe_values.reinit(cell);
         fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(u,
                                                                         grad_u);
@@ -92,7 +100,6 @@ namespace sarcomere
         data_cell->get_dof_indices(cell_dofs);
         for (unsigned int c = 0; c < field_names.size(); ++c)
           cell_fields(cell_dofs[c]) = average[c] / volume;
-        ++data_cell;
       }
 
     DataOut<3>               data_out;
@@ -128,15 +135,35 @@ namespace sarcomere
                            DataOut<3>::curved_inner_cells);
 
     // Each file is complete or absent: a kill at any moment leaves the
-    // previous solution.pvd and every VTU it names intact.
+    // previous solution.pvd and every file it names intact. With several
+    // ranks each writes its piece and rank 0 the PVTU record of them.
     const std::string &directory = scene.output.directory;
-    const std::string  name =
-      "solution-" + Utilities::int_to_string(step, 5) + ".vtu";
-    write_file_atomically(directory + "/" + name,
+    const std::string  base  = "solution-" + Utilities::int_to_string(step, 5);
+    const auto         piece = [&](const unsigned int r) {
+      return base + (n_ranks > 1 ? "." + Utilities::int_to_string(r, 4) : "") +
+             ".vtu";
+    };
+    write_file_atomically(directory + "/" + piece(rank),
                           [&](std::ostream &out) { data_out.write_vtu(out); });
+    std::string name = piece(0);
+    if (n_ranks > 1)
+      {
+        name = base + ".pvtu";
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < n_ranks; ++r)
+          pieces.push_back(piece(r));
+        // The record names only pieces that exist.
+        MPI_Barrier(comm);
+        if (rank == 0)
+          write_file_atomically(directory + "/" + name, [&](std::ostream &out) {
+            data_out.write_pvtu_record(out, pieces);
+          });
+      }
     pvd_records.emplace_back(access.time(), name);
-    write_file_atomically(directory + "/solution.pvd", [&](std::ostream &out) {
-      DataOutBase::write_pvd_record(out, pvd_records);
-    });
+    if (rank == 0)
+      write_file_atomically(directory + "/solution.pvd",
+                            [&](std::ostream &out) {
+                              DataOutBase::write_pvd_record(out, pvd_records);
+                            });
   }
 } // namespace sarcomere

@@ -1,3 +1,5 @@
+#include <deal.II/base/mpi.h>
+
 #include <sarcomere/postprocessing/active_stress.h>
 
 #include <algorithm>
@@ -24,6 +26,9 @@ namespace sarcomere
         sum += point->active_stress;
         max = std::max(max, point->active_stress);
       }
-    return {sum / points.size(), max};
+    const MPI_Comm comm = access.discretisation().mpi_communicator;
+    return {Utilities::MPI::sum(sum, comm) /
+              Utilities::MPI::sum(double(points.size()), comm),
+            Utilities::MPI::max(max, comm)};
   }
 } // namespace sarcomere

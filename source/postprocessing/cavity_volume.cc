@@ -1,3 +1,4 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values.h>
 
 #include <sarcomere/postprocessing/cavity_volume.h>
@@ -25,7 +26,7 @@ namespace sarcomere
     const auto               &ids    = access.scene().output.cavity_ids;
     const Point<3>           &x0     = access.scene().output.cavity_base_point;
     double                    volume = 0;
-    for (const auto &cell : d.dof_handler.active_cell_iterators())
+    for (const auto &cell : d.owned_cells())
       for (const unsigned int f : cell->face_indices())
         if (cell->face(f)->at_boundary() &&
             std::find(ids.begin(), ids.end(), cell->face(f)->boundary_id()) !=
@@ -47,6 +48,6 @@ namespace sarcomere
                           fe_face_values.JxW(q) / 3.;
               }
           }
-    return volume;
+    return Utilities::MPI::sum(volume, d.mpi_communicator);
   }
 } // namespace sarcomere

@@ -1,3 +1,4 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_tools.h>
 
@@ -11,6 +12,10 @@ namespace sarcomere
     : Postprocessor(access)
   {
     const Discretisation &d = access.discretisation();
+    const unsigned int    rank =
+      Utilities::MPI::this_mpi_process(d.mpi_communicator);
+    const unsigned int n_ranks =
+      Utilities::MPI::n_mpi_processes(d.mpi_communicator);
     for (const auto &[label, x] : access.scene().output.points)
       {
         LocatedPoint point;
@@ -34,6 +39,14 @@ namespace sarcomere
           }
         catch (...)
           {}
+        // The point is evaluated on the lowest rank that owns a cell
+        // around it.
+        point.owner =
+          Utilities::MPI::min(found_cell && point.cell->is_locally_owned() ?
+                                rank :
+                                n_ranks,
+                              d.mpi_communicator);
+        found_cell = point.owner < n_ranks;
         std::ostringstream where;
         where << x;
         AssertThrow(found_cell,
@@ -60,17 +73,27 @@ namespace sarcomere
     const Discretisation     &d = access.discretisation();
     std::vector<Point<3>>     result;
     std::vector<Tensor<1, 3>> u(1);
-    for (const LocatedPoint &point : located)
-      {
-        FEValues<3> fe_values(*d.mapping,
-                              *d.fe,
-                              Quadrature<3>(point.reference_point),
-                              update_values | update_quadrature_points);
-        fe_values.reinit(point.cell);
-        fe_values[FEValuesExtractors::Vector(0)].get_function_values(
-          access.solution(), u);
-        result.push_back(fe_values.quadrature_point(0) + u[0]);
-      }
+    const unsigned int        rank =
+      Utilities::MPI::this_mpi_process(d.mpi_communicator);
+    std::vector<double> coordinates(3 * located.size(), 0.);
+    for (unsigned int i = 0; i < located.size(); ++i)
+      if (located[i].owner == rank)
+        {
+          FEValues<3> fe_values(*d.mapping,
+                                *d.fe,
+                                Quadrature<3>(located[i].reference_point),
+                                update_values | update_quadrature_points);
+          fe_values.reinit(located[i].cell);
+          fe_values[FEValuesExtractors::Vector(0)].get_function_values(
+            access.solution(), u);
+          for (unsigned int c = 0; c < 3; ++c)
+            coordinates[3 * i + c] = fe_values.quadrature_point(0)[c] + u[0][c];
+        }
+    Utilities::MPI::sum(coordinates, d.mpi_communicator, coordinates);
+    for (unsigned int i = 0; i < located.size(); ++i)
+      result.emplace_back(coordinates[3 * i],
+                          coordinates[3 * i + 1],
+                          coordinates[3 * i + 2]);
     return result;
   }
 

@@ -1,8 +1,14 @@
 #include <deal.II/base/work_stream.h>
 #include <deal.II/fe/fe_values.h>
+// distribute_local_to_global(vector, indices, vector, matrix) is not
+// instantiated for Trilinos block vectors in the library.
+#include <deal.II/lac/affine_constraints.templates.h>
 
 #include <sarcomere/materials/stress_response.h>
 #include <sarcomere/solver/assembler.h>
+
+#include <algorithm>
+#include <limits>
 
 namespace sarcomere
 {
@@ -54,6 +60,7 @@ namespace sarcomere
   {
     std::string                          failure; // empty if the cell succeeded
     FullMatrix<double>                   cell_matrix;
+    FullMatrix<double>                   cell_pressure_mass; // int N_i N_j / mu
     Vector<double>                       cell_residual;
     std::vector<types::global_dof_index> dof_indices;
   };
@@ -89,8 +96,9 @@ namespace sarcomere
     const typename DoFHandler<3>::active_cell_iterator &cell,
     ScratchData                                        &scratch,
     CopyData                                           &copy,
-    const Vector<double>                               &u,
-    const bool                                          tangent) const
+    const VectorType                                   &u,
+    const bool                                          tangent,
+    const bool                                          pressure_mass) const
   {
     const FiniteElement<3> &fe            = *discretisation.fe;
     const unsigned int      dofs_per_cell = fe.n_dofs_per_cell();
@@ -99,6 +107,8 @@ namespace sarcomere
     copy.cell_residual.reinit(dofs_per_cell);
     if (tangent)
       copy.cell_matrix.reinit(dofs_per_cell, dofs_per_cell);
+    if (pressure_mass)
+      copy.cell_pressure_mass.reinit(dofs_per_cell, dofs_per_cell);
     copy.dof_indices.resize(dofs_per_cell);
     cell->get_dof_indices(copy.dof_indices);
 
@@ -147,6 +157,25 @@ namespace sarcomere
           }
         if (!tangent)
           continue;
+
+        // The preconditioner's Schur complement -G^T A^-1 G ~ -M_p / mu
+        // with the tangent shear stiffness mu = A_iJiJ / 9 (doc/solvers.md).
+        if (pressure_mass)
+          {
+            double mu = 0;
+            for (unsigned int i = 0; i < 3; ++i)
+              for (unsigned int J = 0; J < 3; ++J)
+                mu += response.A[i][J][i][J] / 9.;
+            const double weight =
+              JxW / std::max(std::abs(mu), std::numeric_limits<double>::min());
+            for (unsigned int i = 0; i < dofs_per_cell; ++i)
+              if (component[i] == 3)
+                for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                  if (component[j] == 3)
+                    copy.cell_pressure_mass(i, j) +=
+                      fe_values.shape_value(i, q) *
+                      fe_values.shape_value(j, q) * weight;
+          }
 
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
           {
@@ -229,25 +258,34 @@ namespace sarcomere
   }
 
   void
-  Assembler::assemble(const Vector<double>            &u,
-                      Vector<double>                  *residual,
-                      SparseMatrix<double>            *matrix,
-                      const AffineConstraints<double> &constraints)
+  Assembler::assemble(const VectorType                &u,
+                      VectorType                      *residual,
+                      MatrixType                      *matrix,
+                      const AffineConstraints<double> &constraints,
+                      TrilinosWrappers::SparseMatrix  *pressure_mass,
+                      const bool                       lift_constraints)
   {
     TimerOutput::Scope timer_section(timer,
                                      matrix ? "Assemble Jacobian" :
                                               "Assemble residual");
-    Vector<double>     local_residual;
-    Vector<double>    &rhs = residual ? *residual : local_residual;
-    rhs.reinit(discretisation.dof_handler.n_dofs());
+    // The values of u on the locally owned cells, ghost entries included.
+    if (ghosted.size() != u.size() || !ghosted.has_ghost_elements())
+      discretisation.reinit_ghosted(ghosted);
+    ghosted = u;
+    VectorType  local_residual;
+    VectorType &rhs = residual ? *residual : local_residual;
+    discretisation.reinit_owned(rhs);
     if (matrix)
       *matrix = 0;
+    if (pressure_mass)
+      *pressure_mass = 0;
 
-    const bool  tangent = matrix != nullptr;
+    const bool  tangent = matrix != nullptr || lift_constraints;
+    const bool  mass    = matrix != nullptr && pressure_mass != nullptr;
+    const auto  n_u     = discretisation.dofs_per_block[0];
     std::string failure;
     WorkStream::run(
-      discretisation.dof_handler.begin_active(),
-      discretisation.dof_handler.end(),
+      discretisation.owned_cells(),
       [&](const typename DoFHandler<3>::active_cell_iterator &cell,
           ScratchData                                        &scratch,
           CopyData                                           &copy) {
@@ -256,7 +294,7 @@ namespace sarcomere
         copy.failure.clear();
         try
           {
-            local_assemble(cell, scratch, copy, u, tangent);
+            local_assemble(cell, scratch, copy, ghosted, tangent, mass);
           }
         catch (const std::exception &exc)
           {
@@ -269,38 +307,67 @@ namespace sarcomere
             failure = copy.failure;
             return;
           }
-        if (tangent)
+        if (matrix)
           constraints.distribute_local_to_global(copy.cell_matrix,
                                                  copy.cell_residual,
                                                  copy.dof_indices,
                                                  *matrix,
                                                  rhs);
+        else if (lift_constraints)
+          constraints.distribute_local_to_global(copy.cell_residual,
+                                                 copy.dof_indices,
+                                                 rhs,
+                                                 copy.cell_matrix);
         else
           constraints.distribute_local_to_global(copy.cell_residual,
                                                  copy.dof_indices,
                                                  rhs);
+        if (mass)
+          for (unsigned int i = 0; i < copy.dof_indices.size(); ++i)
+            if (copy.dof_indices[i] >= n_u)
+              for (unsigned int j = 0; j < copy.dof_indices.size(); ++j)
+                if (copy.dof_indices[j] >= n_u)
+                  pressure_mass->add(copy.dof_indices[i] - n_u,
+                                     copy.dof_indices[j] - n_u,
+                                     copy.cell_pressure_mass(i, j));
       },
       ScratchData(*discretisation.mapping,
                   *discretisation.fe,
                   discretisation.quadrature,
                   discretisation.face_quadrature),
       CopyData());
-    AssertThrow(failure.empty(), ExcMessage(failure));
+
+    // Every rank learns of a failure anywhere (an inverted element on one
+    // rank must not leave the others waiting in a collective call).
+    const MPI_Comm comm   = discretisation.mpi_communicator;
+    const bool     failed = Utilities::MPI::logical_or(!failure.empty(), comm);
+    rhs.compress(VectorOperation::add);
+    if (matrix)
+      matrix->compress(VectorOperation::add);
+    if (pressure_mass)
+      pressure_mass->compress(VectorOperation::add);
+    AssertThrow(!failed,
+                ExcMessage(failure.empty() ?
+                             "a cell on another MPI rank failed." :
+                             failure));
   }
 
   void
-  Assembler::commit(const Vector<double> &u)
+  Assembler::commit(const VectorType &u)
   {
+    if (ghosted.size() != u.size() || !ghosted.has_ghost_elements())
+      discretisation.reinit_ghosted(ghosted);
+    ghosted = u;
     FEValues<3>               fe_values(*discretisation.mapping,
                           *discretisation.fe,
                           discretisation.quadrature,
                           update_gradients);
     std::vector<Tensor<2, 3>> grad_u(discretisation.quadrature.size());
     std::vector<double>       trial;
-    for (const auto &cell : discretisation.dof_handler.active_cell_iterators())
+    for (const auto &cell : discretisation.owned_cells())
       {
         fe_values.reinit(cell);
-        fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(u,
+        fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(ghosted,
                                                                         grad_u);
         PointHistory *const *points = point_history.cell_points(cell);
         for (unsigned int q = 0; q < grad_u.size(); ++q)

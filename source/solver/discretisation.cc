@@ -1,10 +1,10 @@
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/fe/mapping_fe.h>
 #include <deal.II/fe/mapping_q.h>
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <sarcomere/mesh/mesh.h>
@@ -38,7 +38,14 @@ namespace sarcomere
   } // namespace
 
   Discretisation::Discretisation(const Scene &scene)
-    : dof_handler(triangulation)
+    : mpi_communicator(MPI_COMM_WORLD)
+    // Every rank holds the whole mesh (vertex-indexed fibre and activation
+    // files keep their meaning); cells are partitioned with METIS, and each
+    // rank keeps only one layer of ghost cells around its own.
+    , triangulation(mpi_communicator,
+                    Triangulation<3>::none,
+                    /*allow_artificial_cells=*/true)
+    , dof_handler(triangulation)
     , scene(scene)
     , mixed_(scene.materials.incompressibility == Incompressibility::exact)
   {
@@ -111,14 +118,56 @@ namespace sarcomere
     make_finite_element();
     dof_handler.distribute_dofs(*fe);
 
+    // Displacement DoFs first, then pressure DoFs: the blocks of the
+    // Jacobian [A B^T; B 0] (doc/solvers.md).
+    std::vector<unsigned int> block_component(fe->n_components(), 0);
+    if (mixed_)
+      block_component[3] = 1;
+    DoFRenumbering::component_wise(dof_handler, block_component);
+    dofs_per_block =
+      DoFTools::count_dofs_per_fe_block(dof_handler, block_component);
+    owned_dofs = dof_handler.locally_owned_dofs();
+    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant_dofs);
+    owned_partitioning.clear();
+    relevant_partitioning.clear();
+    types::global_dof_index start = 0;
+    for (const auto n : dofs_per_block)
+      {
+        owned_partitioning.push_back(owned_dofs.get_view(start, start + n));
+        relevant_partitioning.push_back(
+          relevant_dofs.get_view(start, start + n));
+        start += n;
+      }
+
     zero_constraints.clear();
+    zero_constraints.reinit(relevant_dofs);
     add_dirichlet_constraints(Functions::ZeroFunction<3>(fe->n_components()),
                               zero_constraints);
     zero_constraints.close();
 
-    DynamicSparsityPattern dsp(dof_handler.n_dofs());
-    DoFTools::make_sparsity_pattern(dof_handler, dsp, zero_constraints, false);
-    sparsity_pattern.copy_from(dsp);
+    sparsity_pattern.reinit(owned_partitioning,
+                            owned_partitioning,
+                            relevant_partitioning,
+                            mpi_communicator);
+    DoFTools::make_sparsity_pattern(dof_handler,
+                                    sparsity_pattern,
+                                    zero_constraints,
+                                    false,
+                                    Utilities::MPI::this_mpi_process(
+                                      mpi_communicator));
+    sparsity_pattern.compress();
+  }
+
+  void
+  Discretisation::reinit_owned(VectorType &v) const
+  {
+    v.reinit(owned_partitioning, mpi_communicator);
+  }
+
+  void
+  Discretisation::reinit_ghosted(VectorType &v) const
+  {
+    v.reinit(owned_partitioning, relevant_partitioning, mpi_communicator);
   }
 
   AffineConstraints<double>
@@ -126,7 +175,7 @@ namespace sarcomere
   {
     dirichlet_displacement->set_time(t);
     const DirichletFunction   u_D(*dirichlet_displacement, fe->n_components());
-    AffineConstraints<double> constraints;
+    AffineConstraints<double> constraints(relevant_dofs);
     add_dirichlet_constraints(u_D, constraints);
     constraints.close();
     return constraints;

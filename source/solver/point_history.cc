@@ -58,14 +58,15 @@ namespace sarcomere
                            "Activation/Action potential duration");
       }
 
-    storage.initialize(triangulation.begin_active(),
-                       triangulation.end(),
-                       quadrature.size());
     n_points_per_cell = quadrature.size();
     points.assign(triangulation.n_active_cells() * n_points_per_cell, nullptr);
+    owned_points.clear();
     std::vector<Tensor<1, 3>> cell_fibres;
     for (const auto &cell : triangulation.active_cell_iterators())
       {
+        if (!cell->is_locally_owned())
+          continue;
+        storage.initialize(cell, quadrature.size());
         linear_values.reinit(cell);
         fibres.at_quadrature_points(cell, linear_values, cell_fibres);
         const auto cell_data = storage.get_data(cell);
@@ -74,6 +75,7 @@ namespace sarcomere
             PointHistory &point = *cell_data[q];
             this->points[cell->active_cell_index() * n_points_per_cell + q] =
               cell_data[q].get();
+            owned_points.push_back(cell_data[q].get());
             point.frame           = frame_from_fibre(cell_fibres[q]);
             point.active.position = linear_values.quadrature_point(q);
             if (law.uses_activation())

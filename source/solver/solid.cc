@@ -1,3 +1,5 @@
+#include <deal.II/base/mpi.h>
+
 #include <sarcomere/solver/solid.h>
 #include <sarcomere/solver/step_control.h>
 #include <sarcomere/utilities/output_file.h>
@@ -10,21 +12,23 @@ namespace sarcomere
 {
   Solid::Solid(const Scene &scene)
     : scene(scene)
-    , timer(std::cout,
+    , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    , timer(pcout,
             scene.output.print_timing ? TimerOutput::summary :
                                         TimerOutput::never,
             TimerOutput::wall_times)
     , discretisation(scene)
     , assembler(scene, discretisation, point_history, timer)
     , nonlinear_solver(scene, discretisation, assembler, timer)
-    , access(scene, discretisation, point_history, solution, time)
+    , access(scene, discretisation, point_history, ghosted_solution, time)
   {}
 
   void
   Solid::setup()
   {
     discretisation.setup();
-    solution.reinit(discretisation.dof_handler.n_dofs());
+    discretisation.reinit_owned(solution);
+    discretisation.reinit_ghosted(ghosted_solution);
     scene.active_law->check_inputs(vertex_points(discretisation.triangulation),
                                    sample_times(scene.time.end_time,
                                                 scene.time.time_step));
@@ -51,18 +55,27 @@ namespace sarcomere
     if (report.converged)
       {
         assembler.commit(solution);
-        time = t;
+        time             = t;
+        ghosted_solution = solution;
       }
     return report;
   }
 
   void
-  Solid::assemble(const Vector<double>            &u,
+  Solid::solution_changed()
+  {
+    ghosted_solution = solution;
+    nonlinear_solver.forget_jacobian();
+  }
+
+  void
+  Solid::assemble(const VectorType                &u,
                   const double                     t,
-                  Vector<double>                  *residual,
-                  SparseMatrix<double>            *matrix,
+                  VectorType                      *residual,
+                  MatrixType                      *matrix,
                   const AffineConstraints<double> *constraints)
   {
+    nonlinear_solver.forget_jacobian();
     assembler.set_step(time, t);
     assembler.assemble(u,
                        residual,
@@ -95,6 +108,8 @@ namespace sarcomere
     std::vector<std::string> columns = {"step",
                                         "time",
                                         "newton_iterations",
+                                        "jacobian_updates",
+                                        "linear_iterations",
                                         "initial_residual",
                                         "final_residual"};
     for (const auto &postprocessor : postprocessors)
@@ -112,6 +127,8 @@ namespace sarcomere
     std::vector<double> row = {double(step),
                                time,
                                double(report.iterations),
+                               double(report.jacobian_updates),
+                               double(report.linear_iterations),
                                report.residuals.front(),
                                report.residuals.back()};
     for (const auto &postprocessor : postprocessors)
@@ -124,13 +141,14 @@ namespace sarcomere
 
   namespace
   {
-    void
-    print_residuals(const std::vector<double> &residuals)
+    std::string
+    residual_list(const std::vector<double> &residuals)
     {
-      std::cout << " |R|:";
+      std::ostringstream out;
+      out << " |R|:";
       for (const double r : residuals)
-        std::cout << ' ' << std::scientific << std::setprecision(1) << r;
-      std::cout << std::defaultfloat << std::setprecision(6);
+        out << ' ' << std::scientific << std::setprecision(1) << r;
+      return out.str();
     }
   } // namespace
 
@@ -145,7 +163,8 @@ namespace sarcomere
       };
       return name == "statistics.csv" || name == "solution.pvd" ||
              (starts("solution-") && name.size() > 4 &&
-              name.substr(name.size() - 4) == ".vtu") ||
+              (name.substr(name.size() - 4) == ".vtu" ||
+               name.substr(name.size() - 5) == ".pvtu")) ||
              (starts("checkpoint-") && name.size() > 4 &&
               name.substr(name.size() - 4) == ".bin") ||
              name.find(".tmp.") != std::string::npos;
@@ -166,7 +185,10 @@ namespace sarcomere
     c.step_level               = s.level;
     c.failures                 = s.failures;
     c.statistics_rows          = statistics.n_rows();
-    c.solution.assign(solution.begin(), solution.end());
+    for (unsigned int b = 0; b < solution.n_blocks(); ++b)
+      c.solution.insert(c.solution.end(),
+                        solution.block(b).begin(),
+                        solution.block(b).end());
     for (const PointHistory *point : point_history.all_points())
       {
         c.point_values.insert(c.point_values.end(),
@@ -189,14 +211,26 @@ namespace sarcomere
     std::size_t n_values = 0;
     for (const PointHistory *point : points)
       n_values += point->state.size() + 1;
+    const auto n_owned = solution.locally_owned_size();
+    const bool fits =
+      c.solution.size() == n_owned && c.point_values.size() == n_values;
     AssertThrow(
-      c.solution.size() == solution.size() && c.point_values.size() == n_values,
-      ExcMessage("--resume: the checkpoint of step " + std::to_string(c.step) +
-                 " does not fit this scene (" +
-                 std::to_string(c.solution.size()) + " DoFs, this scene has " +
-                 std::to_string(solution.size()) +
-                 "): resume with the scene and settings that wrote it."));
-    std::copy(c.solution.begin(), c.solution.end(), solution.begin());
+      !Utilities::MPI::logical_or(!fits, discretisation.mpi_communicator),
+      ExcMessage(
+        "--resume: the checkpoint of step " + std::to_string(c.step) +
+        " does not fit this scene (" + std::to_string(c.solution.size()) +
+        " DoFs on this rank, this scene has " + std::to_string(n_owned) +
+        "): resume with the scene, the settings and the number of "
+        "MPI ranks that wrote it."));
+    auto from = c.solution.begin();
+    for (unsigned int b = 0; b < solution.n_blocks(); ++b)
+      {
+        std::copy(from,
+                  from + solution.block(b).locally_owned_size(),
+                  solution.block(b).begin());
+        from += solution.block(b).locally_owned_size();
+      }
+    solution_changed();
     auto value = c.point_values.begin();
     for (PointHistory *point : points)
       {
@@ -215,13 +249,26 @@ namespace sarcomere
   void
   Solid::run(const bool resume)
   {
-    std::cout << "sarcomere: " << discretisation.description() << ", "
-              << discretisation.triangulation.n_active_cells() << " cells, "
-              << discretisation.dof_handler.n_dofs() << " DoFs" << std::endl;
+    const MPI_Comm     comm    = discretisation.mpi_communicator;
+    const unsigned int rank    = Utilities::MPI::this_mpi_process(comm);
+    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    pcout << "sarcomere: " << discretisation.description() << ", "
+          << discretisation.triangulation.n_active_cells() << " cells, "
+          << discretisation.dof_handler.n_dofs() << " DoFs, "
+          << nonlinear_solver.get_linear_solver().description();
+    if (n_ranks > 1)
+      pcout << ", " << n_ranks << " MPI ranks";
+    pcout << std::endl;
     const std::string &directory = scene.output.directory;
-    std::filesystem::create_directories(directory);
-    const DirectoryLock lock(directory);
-    const std::string   statistics_file = directory + "/statistics.csv";
+    if (rank == 0)
+      std::filesystem::create_directories(directory);
+    MPI_Barrier(comm);
+    // Rank 0 holds the lock and writes the statistics and the records.
+    std::unique_ptr<DirectoryLock> lock;
+    if (rank == 0)
+      lock = std::make_unique<DirectoryLock>(directory);
+    const std::string statistics_file = directory + "/statistics.csv";
+    const std::string suffix          = checkpoint_suffix(rank, n_ranks);
 
     Timer        wall_clock;
     StepControl  step_control(scene.time);
@@ -229,19 +276,41 @@ namespace sarcomere
     unsigned int n_newton = 0;
     if (resume)
       {
-        const Checkpoint c = read_newest_checkpoint(directory);
+        // Every rank takes the newest step that all ranks wrote whole.
+        Checkpoint  c;
+        std::string problem;
+        try
+          {
+            c = read_newest_checkpoint(directory, suffix);
+            const unsigned int common = Utilities::MPI::min(c.step, comm);
+            if (c.step != common)
+              c = read_newest_checkpoint(directory, suffix, common);
+          }
+        catch (const std::exception &exc)
+          {
+            problem = error_message(exc);
+          }
+        AssertThrow(!Utilities::MPI::logical_or(!problem.empty(), comm),
+                    ExcMessage(problem.empty() ?
+                                 "--resume: another rank has no readable "
+                                 "checkpoint." :
+                                 problem));
         restore(c, step, n_newton, step_control);
-        statistics.resume(statistics_file, c.statistics_rows);
-        std::cout << "resuming at step " << step << ", t = " << time
-                  << std::endl;
+        if (rank == 0)
+          statistics.resume(statistics_file, c.statistics_rows);
+        pcout << "resuming at step " << step << ", t = " << time << std::endl;
       }
     else
       {
         // The folder holds the results of one run: this one.
-        for (const auto &entry : std::filesystem::directory_iterator(directory))
-          if (is_result_file(entry.path().filename().string()))
-            std::filesystem::remove(entry.path());
-        statistics.start(statistics_file);
+        if (rank == 0)
+          for (const auto &entry :
+               std::filesystem::directory_iterator(directory))
+            if (is_result_file(entry.path().filename().string()))
+              std::filesystem::remove(entry.path());
+        MPI_Barrier(comm);
+        if (rank == 0)
+          statistics.start(statistics_file);
         if (vtu_output)
           vtu_output->write(0);
       }
@@ -255,23 +324,27 @@ namespace sarcomere
             last << "last residual " << std::scientific << std::setprecision(3)
                  << report.residuals.back();
             step_control.reject(t_new, last.str());
-            std::cout << "  step to t = " << std::setprecision(8) << t_new
-                      << " did not converge (";
-            print_residuals(report.residuals);
-            std::cout << "): halving the step to " << step_control.step_size()
-                      << std::endl;
+            pcout << "  step to t = " << std::setprecision(8) << t_new
+                  << " did not converge (" << residual_list(report.residuals)
+                  << "): halving the step to " << std::defaultfloat
+                  << std::setprecision(6) << step_control.step_size()
+                  << std::endl;
             continue;
           }
         step_control.accept();
         ++step;
         n_newton += report.iterations;
-        std::cout << "step " << std::setw(4) << step
-                  << "  t = " << std::setw(10) << std::setprecision(6) << time
-                  << "  Newton " << std::setw(2) << report.iterations << " ";
-        print_residuals(report.residuals);
-        std::cout << std::endl;
+        pcout << "step " << std::setw(4) << step << "  t = " << std::setw(10)
+              << std::setprecision(6) << time << "  Newton " << std::setw(2)
+              << report.iterations << "  J " << report.jacobian_updates;
+        if (nonlinear_solver.get_linear_solver().is_iterative())
+          pcout << "  linear " << report.linear_iterations;
+        pcout << ' ' << residual_list(report.residuals) << std::defaultfloat
+              << std::setprecision(6) << std::endl;
 
-        statistics.add_row(statistics_row(step, report));
+        const std::vector<double> row = statistics_row(step, report);
+        if (rank == 0)
+          statistics.add_row(row);
         if (vtu_output &&
             (step % scene.output.interval == 0 || step_control.finished(time)))
           {
@@ -283,22 +356,29 @@ namespace sarcomere
           {
             TimerOutput::Scope timer_section(timer, "Checkpoint");
             write_checkpoint(directory,
-                             checkpoint(step, n_newton, step_control));
+                             checkpoint(step, n_newton, step_control),
+                             suffix);
+            // A resumed run has no kept Jacobian: dropping it here too makes
+            // the resumed run repeat this one bit for bit.
+            nonlinear_solver.forget_jacobian();
           }
       }
 
-    std::cout << "summary: " << step << " steps, " << n_newton
-              << " Newton iterations" << std::endl;
+    pcout << "summary: " << step << " steps, " << n_newton
+          << " Newton iterations" << std::endl;
     if (!scene.output.cavity_ids.empty())
-      std::cout << "  cavity volume: " << std::setprecision(7)
-                << cavity_volume() << std::endl;
+      {
+        const double volume = cavity_volume();
+        pcout << "  cavity volume: " << std::setprecision(7) << volume
+              << std::endl;
+      }
     const auto positions = point_positions();
     for (unsigned int i = 0; i < positions.size(); ++i)
-      std::cout << "  point " << scene.output.points[i].first << ": "
-                << std::setprecision(7) << positions[i][0] << ' '
-                << positions[i][1] << ' ' << positions[i][2] << std::endl;
+      pcout << "  point " << scene.output.points[i].first << ": "
+            << std::setprecision(7) << positions[i][0] << ' ' << positions[i][1]
+            << ' ' << positions[i][2] << std::endl;
     if (scene.output.print_timing)
-      std::cout << "  wall time " << std::setprecision(3)
-                << wall_clock.wall_time() << " s" << std::endl;
+      pcout << "  wall time " << std::setprecision(3) << wall_clock.wall_time()
+            << " s" << std::endl;
   }
 } // namespace sarcomere

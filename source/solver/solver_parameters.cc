@@ -1,7 +1,23 @@
 #include <sarcomere/solver/solver_parameters.h>
+#include <sarcomere/utilities/input.h>
 
 namespace sarcomere
 {
+  namespace
+  {
+    const NamedChoice<JacobianUpdate> jacobian_update_choice(
+      {{"adaptive", JacobianUpdate::adaptive},
+       {"every iteration", JacobianUpdate::every_iteration}});
+    const NamedChoice<LinearSolverType>
+      linear_solver_choice({{"automatic", LinearSolverType::automatic},
+                            {"direct", LinearSolverType::direct},
+                            {"iterative", LinearSolverType::iterative}});
+    const NamedChoice<DirectSolverPackage>
+      direct_package_choice({{"MUMPS", DirectSolverPackage::mumps},
+                             {"KLU", DirectSolverPackage::klu},
+                             {"UMFPACK", DirectSolverPackage::umfpack}});
+  } // namespace
+
   void
   FiniteElementParameters::declare_parameters(ParameterHandler &prm)
   {
@@ -98,14 +114,30 @@ namespace sarcomere
       // Problem 1 where KINSOL's line search takes 100 (doc/equations.md,
       // section 5). deal.II 9.4's add_parameters re-sets the strategy from
       // its entry, whose default is newton, when the file is parsed.
-      kinsol = SUNDIALS::KINSOL<Vector<double>>::AdditionalData(
-        SUNDIALS::KINSOL<Vector<double>>::AdditionalData::newton,
+      kinsol = SUNDIALS::KINSOL<VectorType>::AdditionalData(
+        SUNDIALS::KINSOL<VectorType>::AdditionalData::newton,
         /*maximum_non_linear_iterations=*/25,
         /*function_tolerance=*/1e-12,
         /*step_tolerance=*/1e-14,
         /*no_init_setup=*/false,
         /*maximum_setup_calls=*/1,
         /*maximum_newton_step=*/1e8);
+      prm.declare_entry(
+        "Jacobian update",
+        "adaptive",
+        Patterns::Selection(jacobian_update_choice.pattern()),
+        "every iteration: exact Newton, the Jacobian and its factorisation "
+        "or preconditioner rebuilt at every iterate (quadratic "
+        "convergence); adaptive: kept across iterations and time steps "
+        "and rebuilt when an iteration reduces the residual by less than "
+        "Slow convergence ratio, or when a solve with it fails (then the "
+        "step is retried with exact Newton).");
+      prm.declare_entry("Slow convergence ratio",
+                        "0.3",
+                        Patterns::Double(0, 1),
+                        "With adaptive Jacobian updates: rebuild the "
+                        "Jacobian when |R_k+1| > ratio |R_k| (max-norms) "
+                        "[-].");
       prm.enter_subsection("KINSOL");
       kinsol.add_parameters(prm);
       prm.leave_subsection();
@@ -118,14 +150,89 @@ namespace sarcomere
   {
     prm.enter_subsection("Nonlinear solver");
     relative_tolerance = prm.get_double("Relative tolerance");
+    jacobian_update =
+      jacobian_update_choice(prm.get("Jacobian update"),
+                             "Nonlinear solver/Jacobian update");
+    slow_convergence_ratio = prm.get_double("Slow convergence ratio");
     prm.leave_subsection();
-    AssertThrow(
-      kinsol.strategy ==
-          SUNDIALS::KINSOL<Vector<double>>::AdditionalData::newton ||
-        kinsol.strategy ==
-          SUNDIALS::KINSOL<Vector<double>>::AdditionalData::linesearch,
-      ExcMessage("Nonlinear solver/KINSOL/Solution strategy must be "
-                 "newton or linesearch: the solver provides the "
-                 "exact Jacobian."));
+    AssertThrow(kinsol.strategy ==
+                    SUNDIALS::KINSOL<VectorType>::AdditionalData::newton ||
+                  kinsol.strategy ==
+                    SUNDIALS::KINSOL<VectorType>::AdditionalData::linesearch,
+                ExcMessage("Nonlinear solver/KINSOL/Solution strategy must be "
+                           "newton or linesearch: the solver provides the "
+                           "exact Jacobian."));
+  }
+
+  void
+  LinearSolverParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    {
+      prm.declare_entry(
+        "Type",
+        "automatic",
+        Patterns::Selection(linear_solver_choice.pattern()),
+        "direct: a sparse LU factorisation (Direct solver); iterative: "
+        "FGMRES with a block-triangular preconditioner, one algebraic "
+        "multigrid V-cycle (ML) on the displacement block and the pressure "
+        "mass matrix scaled by the tangent shear stiffness for the Schur "
+        "complement, or AMG alone without a pressure; automatic: direct up "
+        "to Direct solver DoF limit DoFs, iterative above.");
+      prm.declare_entry("Direct solver",
+                        "MUMPS",
+                        Patterns::Selection(direct_package_choice.pattern()),
+                        "MUMPS (Amesos, on all ranks, symbolic factorisation "
+                        "kept while the sparsity is unchanged), KLU (Amesos, "
+                        "serial on rank 0) or UMFPACK (one rank only).");
+      prm.declare_entry("Direct solver DoF limit",
+                        "60000",
+                        Patterns::Integer(0),
+                        "With Type = automatic: the largest problem solved "
+                        "with the direct solver [DoFs].");
+      prm.declare_entry("Relative tolerance",
+                        "1e-8",
+                        Patterns::Double(0, 1),
+                        "FGMRES stops when the 2-norm of the linear residual "
+                        "is below this fraction of the right-hand side's "
+                        "[-].");
+      prm.declare_entry("Maximum iterations",
+                        "500",
+                        Patterns::Integer(1),
+                        "FGMRES iterations per linear solve; more is a "
+                        "failed Newton iteration [-].");
+      prm.declare_entry("Inexact Newton",
+                        "false",
+                        Patterns::Bool(),
+                        "Stop FGMRES at KINSOL's forcing-term tolerance "
+                        "when that is looser than Relative tolerance.");
+      prm.declare_entry("AMG smoother sweeps",
+                        "2",
+                        Patterns::Integer(1, 10),
+                        "Chebyshev smoother sweeps per level of the ML "
+                        "V-cycle [-].");
+      prm.declare_entry("AMG aggregation threshold",
+                        "0.02",
+                        Patterns::Double(0, 1),
+                        "ML's drop tolerance when building the aggregates "
+                        "[-].");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  LinearSolverParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    type = linear_solver_choice(prm.get("Type"), "Linear solver/Type");
+    direct_package            = direct_package_choice(prm.get("Direct solver"),
+                                           "Linear solver/Direct solver");
+    direct_dof_limit          = prm.get_integer("Direct solver DoF limit");
+    relative_tolerance        = prm.get_double("Relative tolerance");
+    max_iterations            = prm.get_integer("Maximum iterations");
+    inexact_newton            = prm.get_bool("Inexact Newton");
+    amg_smoother_sweeps       = prm.get_integer("AMG smoother sweeps");
+    amg_aggregation_threshold = prm.get_double("AMG aggregation threshold");
+    prm.leave_subsection();
   }
 } // namespace sarcomere

@@ -31,6 +31,9 @@ namespace sarcomere
     // Finite element/Polynomial degree, for the memory estimate of
     // check_memory(); 0 skips the check. Set by the scene.
     unsigned int finite_element_degree = 0;
+    // Only the direct solver may be used (Linear solver/Type = direct): its
+    // fill-in sets the memory estimate. Set by the scene.
+    bool direct_solver = true;
 
     // The number of active cells the entries make (before the mesh is
     // built), or -1 for a Gmsh file, whose cells are known after reading.
@@ -74,10 +77,13 @@ namespace sarcomere
   void
   make_mesh(const MeshParameters &parameters, Triangulation<3> &triangulation);
 
-  // A lower bound of the memory per active cell of a solve with UMFPACK
-  // [bytes]: `degree` 1 or 2, hexahedra or tetrahedra (`simplex`).
+  // A lower bound of the memory per active cell of a solve [bytes]:
+  // `degree` 1 or 2, hexahedra or tetrahedra (`simplex`), with a direct
+  // solver or with the iterative one.
   double
-  estimated_bytes_per_cell(const unsigned int degree, const bool simplex);
+  estimated_bytes_per_cell(const unsigned int degree,
+                           const bool         simplex,
+                           const bool         direct = true);
 
   // The memory this process may use [bytes]: the physical memory, or the
   // control group's limit if lower.

@@ -20,7 +20,8 @@ namespace sarcomere
     std::vector<double>
     values() const override;
 
-    // sigma1D at every quadrature point of the last accepted state.
+    // sigma1D at every quadrature point of the locally owned cells in the
+    // last accepted state.
     std::vector<double>
     stresses() const;
   };

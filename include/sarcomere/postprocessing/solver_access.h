@@ -5,10 +5,10 @@
 #ifndef sarcomere_postprocessing_solver_access_h
 #define sarcomere_postprocessing_solver_access_h
 
-#include <deal.II/lac/vector.h>
 
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/discretisation.h>
+#include <sarcomere/solver/linear_algebra.h>
 #include <sarcomere/solver/point_history.h>
 
 namespace sarcomere
@@ -19,7 +19,7 @@ namespace sarcomere
     SolverAccess(const Scene                  &scene,
                  const Discretisation         &discretisation,
                  const QuadraturePointHistory &point_history,
-                 const Vector<double>         &solution,
+                 const VectorType             &solution,
                  const double                 &time)
       : scene_(scene)
       , discretisation_(discretisation)
@@ -43,7 +43,8 @@ namespace sarcomere
     {
       return point_history_;
     }
-    const Vector<double> &
+    // With the ghost entries of the locally owned cells.
+    const VectorType &
     solution() const
     {
       return solution_;
@@ -59,12 +60,13 @@ namespace sarcomere
     const Scene                  &scene_;
     const Discretisation         &discretisation_;
     const QuadraturePointHistory &point_history_;
-    const Vector<double>         &solution_;
+    const VectorType             &solution_;
     const double                 &time_;
   };
 
   // A postprocessor adds columns to statistics.csv, evaluated on the last
-  // accepted state.
+  // accepted state; values() is called on every MPI rank and returns the
+  // global values on every rank.
   class Postprocessor
   {
   public:

@@ -27,6 +27,7 @@ namespace sarcomere
     {
       typename DoFHandler<3>::active_cell_iterator cell;
       Point<3>                                     reference_point;
+      unsigned int                                 owner = 0; // MPI rank
     };
     std::vector<LocatedPoint> located;
   };

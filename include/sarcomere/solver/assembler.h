@@ -6,11 +6,10 @@
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/timer.h>
-#include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/vector.h>
 
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/discretisation.h>
+#include <sarcomere/solver/linear_algebra.h>
 #include <sarcomere/solver/point_history.h>
 
 #include <memory>
@@ -31,18 +30,25 @@ namespace sarcomere
     set_step(const double t_old, const double t_new);
 
     // R(u; t_new) and, if `matrix` is given, dR/du, with `constraints`
-    // applied by distribute_local_to_global. A failing cell (an inverted
-    // element, a failed local solve) throws on the calling thread.
+    // applied by distribute_local_to_global, on the locally owned cells;
+    // with `pressure_mass` (and `matrix`) also the preconditioner's
+    // pressure mass matrix weighted by 1/mu; with `lift_constraints` and
+    // no matrix, the residual minus K times the inhomogeneities of
+    // `constraints` (from the cell tangents). u may be owned or ghosted.
+    // A failing cell on any rank (an inverted element, a failed local
+    // solve) throws on every rank.
     void
-    assemble(const Vector<double>            &u,
-             Vector<double>                  *residual,
-             SparseMatrix<double>            *matrix,
-             const AffineConstraints<double> &constraints);
+    assemble(const VectorType                &u,
+             VectorType                      *residual,
+             MatrixType                      *matrix,
+             const AffineConstraints<double> &constraints,
+             TrilinosWrappers::SparseMatrix  *pressure_mass    = nullptr,
+             const bool                       lift_constraints = false);
 
     // Accepts the step: the active law's trial state at u becomes the
-    // committed state of every quadrature point.
+    // committed state of every locally owned quadrature point.
     void
-    commit(const Vector<double> &u);
+    commit(const VectorType &u);
 
   private:
     struct ScratchData;
@@ -52,8 +58,9 @@ namespace sarcomere
     local_assemble(const typename DoFHandler<3>::active_cell_iterator &cell,
                    ScratchData                                        &scratch,
                    CopyData                                           &copy,
-                   const Vector<double>                               &u,
-                   const bool tangent) const;
+                   const VectorType                                   &u,
+                   const bool                                          tangent,
+                   const bool pressure_mass) const;
 
     const Scene                       &scene;
     const Discretisation              &discretisation;
@@ -61,6 +68,7 @@ namespace sarcomere
     ActiveLaw                         &active_law;
     TimerOutput                       &timer;
     std::unique_ptr<FunctionParser<3>> pressure;
+    VectorType                         ghosted; // u with ghost entries
   };
 } // namespace sarcomere
 

@@ -39,18 +39,29 @@ namespace sarcomere
     }
   };
 
-  // Writes directory/checkpoint-STEP.bin and removes all but the newest two.
+  // ".bin" for a serial run, "-rankRRRRofNNNN.bin" for one rank's part of
+  // a parallel run's checkpoint (the owned DoFs and quadrature points).
+  std::string
+  checkpoint_suffix(const unsigned int rank, const unsigned int n_ranks);
+
+  // Writes directory/checkpoint-STEP<suffix> and removes all but the newest
+  // two with that suffix.
   void
-  write_checkpoint(const std::string &directory, const Checkpoint &checkpoint);
+  write_checkpoint(const std::string &directory,
+                   const Checkpoint  &checkpoint,
+                   const std::string &suffix = ".bin");
 
-  // The newest checkpoint in `directory` that reads back whole; throws if
-  // there is none.
+  // The newest checkpoint in `directory` with `suffix` and a step not after
+  // `max_step` that reads back whole; throws if there is none.
   Checkpoint
-  read_newest_checkpoint(const std::string &directory);
+  read_newest_checkpoint(const std::string &directory,
+                         const std::string &suffix   = ".bin",
+                         const unsigned int max_step = -1);
 
-  // The checkpoint files in `directory`, oldest first.
+  // The checkpoint files in `directory` with `suffix`, oldest first.
   std::vector<std::string>
-  checkpoint_files(const std::string &directory);
+  checkpoint_files(const std::string &directory,
+                   const std::string &suffix = ".bin");
 } // namespace sarcomere
 
 #endif

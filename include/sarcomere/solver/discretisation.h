@@ -1,20 +1,27 @@
 // The discretisation of a scene: mesh, finite element (Taylor-Hood or
-// displacement only, hexahedra or tetrahedra), mapping, quadrature, DoFs,
-// Dirichlet constraints and the sparsity pattern of the Jacobian.
+// displacement only, hexahedra or tetrahedra), mapping, quadrature, DoFs
+// numbered block by block (displacement, then pressure), their partition
+// over the MPI ranks, Dirichlet constraints and the block sparsity pattern
+// of the Jacobian.
 #ifndef sarcomere_solver_discretisation_h
 #define sarcomere_solver_discretisation_h
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/function_parser.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature.h>
+#include <deal.II/distributed/shared_tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping.h>
-#include <deal.II/grid/tria.h>
+#include <deal.II/grid/filtered_iterator.h>
 #include <deal.II/lac/affine_constraints.h>
-#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 #include <sarcomere/scene.h>
+#include <sarcomere/solver/linear_algebra.h>
 
 #include <memory>
 #include <string>
@@ -33,6 +40,21 @@ namespace sarcomere
     // element, the DoFs, the homogeneous constraints and the sparsity.
     void
     setup();
+
+    // A vector with the block partition of the DoFs: owned entries only, or
+    // with the ghost entries of the locally owned cells.
+    void
+    reinit_owned(VectorType &v) const;
+    void
+    reinit_ghosted(VectorType &v) const;
+
+    // Locally owned cells only (every rank holds the whole mesh).
+    auto
+    owned_cells() const
+    {
+      return filter_iterators(dof_handler.active_cell_iterators(),
+                              IteratorFilters::LocallyOwnedCell());
+    }
 
     // The Dirichlet constraints with the values of Boundary conditions/
     // Dirichlet displacement at time t.
@@ -53,15 +75,20 @@ namespace sarcomere
       return mixed_;
     }
 
-    Triangulation<3>                  triangulation;
-    std::unique_ptr<Mapping<3>>       mapping;
-    std::unique_ptr<FESystem<3>>      fe;
-    std::unique_ptr<FiniteElement<3>> linear_fe; // Q1 or P1: vertex fields
-    DoFHandler<3>                     dof_handler;
-    Quadrature<3>                     quadrature;
-    Quadrature<2>                     face_quadrature;
-    AffineConstraints<double>         zero_constraints;
-    SparsityPattern                   sparsity_pattern;
+    MPI_Comm                               mpi_communicator;
+    parallel::shared::Triangulation<3>     triangulation;
+    std::unique_ptr<Mapping<3>>            mapping;
+    std::unique_ptr<FESystem<3>>           fe;
+    std::unique_ptr<FiniteElement<3>>      linear_fe; // Q1 or P1: vertex fields
+    DoFHandler<3>                          dof_handler;
+    Quadrature<3>                          quadrature;
+    Quadrature<2>                          face_quadrature;
+    std::vector<types::global_dof_index>   dofs_per_block;
+    std::vector<IndexSet>                  owned_partitioning;    // per block
+    std::vector<IndexSet>                  relevant_partitioning; // per block
+    IndexSet                               owned_dofs, relevant_dofs;
+    AffineConstraints<double>              zero_constraints; // on relevant DoFs
+    TrilinosWrappers::BlockSparsityPattern sparsity_pattern;
 
   private:
     void

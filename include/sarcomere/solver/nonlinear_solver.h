@@ -1,16 +1,17 @@
 // One time step's nonlinear problem R(u; t_{n+1}) = 0 (doc/equations.md,
-// section 5): a linearised predictor for changed Dirichlet values, then
-// SUNDIALS KINSOL with the exact Jacobian and a sparse direct solver.
+// section 5; doc/solvers.md): a linearised predictor for changed Dirichlet
+// values, then SUNDIALS KINSOL with the exact Jacobian, kept across
+// iterations and steps while it converges fast enough, and the linear
+// solver of the scene.
 #ifndef sarcomere_solver_nonlinear_solver_h
 #define sarcomere_solver_nonlinear_solver_h
 
 #include <deal.II/base/timer.h>
-#include <deal.II/lac/sparse_direct.h>
-#include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/vector.h>
 
 #include <sarcomere/solver/assembler.h>
 #include <sarcomere/solver/discretisation.h>
+#include <sarcomere/solver/linear_algebra.h>
+#include <sarcomere/solver/linear_solver.h>
 
 #include <limits>
 #include <vector>
@@ -20,10 +21,11 @@ namespace sarcomere
   // What one Newton solve did.
   struct NewtonReport
   {
-    bool         converged  = false;
-    unsigned int iterations = 0;
-    std::vector<double>
-      residuals; // max-norm at each Jacobian set-up, then final
+    bool                converged         = false;
+    unsigned int        iterations        = 0;
+    unsigned int        jacobian_updates  = 0; // assemblies + factorisations
+    unsigned int        linear_iterations = 0;
+    std::vector<double> residuals; // max-norm at each iterate
   };
 
   class NonlinearSolver
@@ -34,9 +36,10 @@ namespace sarcomere
                     Assembler            &assembler,
                     TimerOutput          &timer);
 
-    // Sizes the Jacobian on the sparsity pattern of the discretisation and
-    // measures the force scale in the reference configuration (the
-    // quadrature-point history must be set up).
+    // Sizes the Jacobian on the sparsity pattern of the discretisation,
+    // chooses the linear solver and measures the force scale in the
+    // reference configuration (the quadrature-point history must be set
+    // up).
     void
     setup();
 
@@ -52,26 +55,55 @@ namespace sarcomere
     // previous time (the assembler's step must be set). On success u is the
     // solution; otherwise u is left as it was.
     NewtonReport
-    solve(Vector<double> &u, const double t_new);
+    solve(VectorType &u, const double t_new);
 
-    SparseMatrix<double> &
+    MatrixType &
     jacobian()
     {
       return matrix;
     }
 
+    // The kept Jacobian no longer belongs to this problem (e.g. after a
+    // restart or an assembly for a test).
+    void
+    forget_jacobian()
+    {
+      linear_solver.invalidate();
+    }
+
+    const LinearSolver &
+    get_linear_solver() const
+    {
+      return linear_solver;
+    }
+
   private:
     // u += one linearised step towards the Dirichlet values at t_new.
     void
-    predict(Vector<double> &u, const double t_new);
+    predict(VectorType &u, const double t_new);
 
-    const Scene          &scene;
-    const Discretisation &discretisation;
-    Assembler            &assembler;
-    TimerOutput          &timer;
-    SparseMatrix<double>  matrix;
-    SparseDirectUMFPACK   factorization;
-    double                force_scale = 0;
+    // J(x) assembled and factorised (or preconditioned).
+    void
+    update_jacobian(const VectorType &x, NewtonReport &report);
+
+    // KINSOL from u, whose residual is `residual`; `adaptive`: keep the
+    // Jacobian while it converges. Returns whether `residual` holds the
+    // residual at the returned u on exit.
+    bool
+    kinsol_solve(VectorType   &u,
+                 const double  tolerance,
+                 const bool    adaptive,
+                 NewtonReport &report,
+                 VectorType   &residual);
+
+    const Scene                   &scene;
+    const Discretisation          &discretisation;
+    Assembler                     &assembler;
+    TimerOutput                   &timer;
+    MatrixType                     matrix;
+    TrilinosWrappers::SparseMatrix pressure_mass;
+    LinearSolver                   linear_solver;
+    double                         force_scale = 0;
   };
 } // namespace sarcomere
 

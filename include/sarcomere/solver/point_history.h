@@ -42,17 +42,19 @@ namespace sarcomere
       return &points[cell->active_cell_index() * n_points_per_cell];
     }
 
-    // Every point, cell by cell.
+    // Every point of the locally owned cells, cell by cell (only these
+    // cells have points).
     const std::vector<PointHistory *> &
     all_points() const
     {
-      return points;
+      return owned_points;
     }
 
   private:
     CellDataStorage<typename Triangulation<3>::cell_iterator, PointHistory>
                                 storage;
-    std::vector<PointHistory *> points;
+    std::vector<PointHistory *> points; // by active cell index, or null
+    std::vector<PointHistory *> owned_points;
     unsigned int                n_points_per_cell = 0;
   };
 } // namespace sarcomere

@@ -6,8 +6,8 @@
 #ifndef sarcomere_solver_solid_h
 #define sarcomere_solver_solid_h
 
+#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
-#include <deal.II/lac/vector.h>
 
 #include <sarcomere/output/vtu_output.h>
 #include <sarcomere/postprocessing/active_stress.h>
@@ -19,6 +19,7 @@
 #include <sarcomere/solver/assembler.h>
 #include <sarcomere/solver/checkpoint.h>
 #include <sarcomere/solver/discretisation.h>
+#include <sarcomere/solver/linear_algebra.h>
 #include <sarcomere/solver/nonlinear_solver.h>
 #include <sarcomere/solver/point_history.h>
 #include <sarcomere/solver/step_control.h>
@@ -54,10 +55,10 @@ namespace sarcomere
     // (by default the homogeneous Dirichlet ones), for the step from the
     // last accepted time to t. For tests.
     void
-    assemble(const Vector<double>            &u,
+    assemble(const VectorType                &u,
              const double                     t,
-             Vector<double>                  *residual,
-             SparseMatrix<double>            *matrix,
+             VectorType                      *residual,
+             MatrixType                      *matrix,
              const AffineConstraints<double> *constraints = nullptr);
 
     double
@@ -85,12 +86,16 @@ namespace sarcomere
     {
       return discretisation.zero_constraints;
     }
-    Vector<double> &
+    // The owned entries of the solution. A caller that changes them calls
+    // solution_changed() before anything evaluates the solution.
+    VectorType &
     get_solution()
     {
       return solution;
     }
-    SparseMatrix<double> &
+    void
+    solution_changed();
+    MatrixType &
     get_system_matrix()
     {
       return nonlinear_solver.jacobian();
@@ -125,13 +130,15 @@ namespace sarcomere
     statistics_row(const unsigned int step, const NewtonReport &report) const;
 
     const Scene           &scene;
+    ConditionalOStream     pcout; // rank 0
     mutable TimerOutput    timer;
     Discretisation         discretisation;
     QuadraturePointHistory point_history;
     Assembler              assembler;
     NonlinearSolver        nonlinear_solver;
-    Vector<double>         solution;
-    double                 time = 0; // the last accepted time
+    VectorType             solution;         // owned entries
+    VectorType             ghosted_solution; // for the postprocessors
+    double                 time = 0;         // the last accepted time
     SolverAccess           access;
 
     std::vector<std::unique_ptr<Postprocessor>> postprocessors;

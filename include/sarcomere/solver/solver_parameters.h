@@ -6,6 +6,8 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/sundials/kinsol.h>
 
+#include <sarcomere/solver/linear_algebra.h>
+
 namespace sarcomere
 {
   using namespace dealii;
@@ -34,16 +36,58 @@ namespace sarcomere
     parse_parameters(ParameterHandler &prm);
   };
 
+  // How often the Jacobian (and its factorisation or preconditioner) is
+  // rebuilt (doc/solvers.md, section 3).
+  enum class JacobianUpdate
+  {
+    every_iteration, // exact Newton: quadratic convergence
+    adaptive         // kept across iterations and steps while it converges
+  };
+
   struct NonlinearSolverParameters
   {
+    JacobianUpdate jacobian_update;
+    // With adaptive updates: rebuild when an iteration reduced the residual
+    // max-norm by less than this factor.
+    double slow_convergence_ratio;
     // KINSOL's own entries (AdditionalData::add_parameters), in the
     // subsection "Nonlinear solver/KINSOL". Its "Function norm stopping
     // tolerance" is the absolute tolerance on the max-norm of the residual.
-    SUNDIALS::KINSOL<Vector<double>>::AdditionalData kinsol;
+    SUNDIALS::KINSOL<VectorType>::AdditionalData kinsol;
     double relative_tolerance; // on the max-norm, relative to the step's first
 
     // Binds `kinsol` to `prm`: this object must outlive the parse.
     void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+  enum class LinearSolverType
+  {
+    automatic, // direct up to `direct_dof_limit` DoFs, iterative above
+    direct,
+    iterative
+  };
+
+  enum class DirectSolverPackage
+  {
+    mumps,  // Amesos_Mumps: parallel, symbolic factorisation reused
+    klu,    // Amesos_Klu: serial factorisation on rank 0
+    umfpack // deal.II's SparseDirectUMFPACK: one rank only
+  };
+
+  struct LinearSolverParameters
+  {
+    LinearSolverType        type;
+    DirectSolverPackage     direct_package;
+    types::global_dof_index direct_dof_limit;
+    double                  relative_tolerance; // FGMRES, on the 2-norm
+    unsigned int            max_iterations;
+    bool                    inexact_newton; // take KINSOL's forcing term
+    unsigned int            amg_smoother_sweeps;
+    double                  amg_aggregation_threshold;
+
+    static void
     declare_parameters(ParameterHandler &prm);
     void
     parse_parameters(ParameterHandler &prm);

@@ -1,0 +1,354 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+
+#include <sarcomere/solver/linear_solver.h>
+
+#include <Amesos.h>
+#include <Epetra_LinearProblem.h>
+#include <Epetra_MultiVector.h>
+#include <Teuchos_ParameterList.hpp>
+
+#include <algorithm>
+#include <map>
+
+namespace sarcomere
+{
+  namespace
+  {
+    const char *
+    package_name(const DirectSolverPackage package)
+    {
+      switch (package)
+        {
+          case DirectSolverPackage::mumps:
+            return "MUMPS";
+          case DirectSolverPackage::klu:
+            return "KLU";
+          default:
+            return "UMFPACK";
+        }
+    }
+  } // namespace
+
+  LinearSolver::LinearSolver(const LinearSolverParameters &parameters,
+                             const Discretisation         &discretisation,
+                             TimerOutput                  &timer)
+    : parameters(parameters)
+    , discretisation(discretisation)
+    , timer(timer)
+  {}
+
+  LinearSolver::~LinearSolver() = default;
+
+  void
+  LinearSolver::setup()
+  {
+    const auto n_dofs = discretisation.dof_handler.n_dofs();
+    iterative =
+      parameters.type == LinearSolverType::iterative ||
+      (parameters.type == LinearSolverType::automatic &&
+       n_dofs > parameters.direct_dof_limit);
+    factorized = false;
+    const unsigned int n_ranks =
+      Utilities::MPI::n_mpi_processes(discretisation.mpi_communicator);
+    AssertThrow(iterative ||
+                  parameters.direct_package != DirectSolverPackage::umfpack ||
+                  n_ranks == 1,
+                ExcMessage("Linear solver/Direct solver = UMFPACK runs on one "
+                           "MPI rank only; this run has " +
+                           std::to_string(n_ranks) +
+                           ": choose MUMPS or KLU."));
+    if (!iterative)
+      setup_monolithic();
+  }
+
+  std::string
+  LinearSolver::description() const
+  {
+    if (!iterative)
+      return std::string(package_name(parameters.direct_package)) +
+             " (direct)";
+    return discretisation.mixed() ?
+             "FGMRES, block preconditioner: AMG / weighted pressure mass" :
+             "FGMRES, AMG preconditioner";
+  }
+
+  // The block Jacobian is copied into one matrix for the direct solvers,
+  // on the same sparsity (the blocks in sequence).
+  void
+  LinearSolver::setup_monolithic()
+  {
+    const Discretisation &d = discretisation;
+    if (parameters.direct_package == DirectSolverPackage::umfpack)
+      {
+        DynamicSparsityPattern dsp(d.dof_handler.n_dofs());
+        DoFTools::make_sparsity_pattern(d.dof_handler,
+                                        dsp,
+                                        d.zero_constraints,
+                                        false);
+        serial_pattern.copy_from(dsp);
+        serial_matrix.reinit(serial_pattern);
+        return;
+      }
+    TrilinosWrappers::SparsityPattern pattern(d.owned_dofs,
+                                              d.owned_dofs,
+                                              d.relevant_dofs,
+                                              d.mpi_communicator);
+    DoFTools::make_sparsity_pattern(
+      d.dof_handler,
+      pattern,
+      d.zero_constraints,
+      false,
+      Utilities::MPI::this_mpi_process(d.mpi_communicator));
+    pattern.compress();
+    monolithic.reinit(pattern);
+    mono_x.reinit(d.owned_dofs, d.mpi_communicator);
+    mono_b.reinit(d.owned_dofs, d.mpi_communicator);
+    problem = std::make_unique<Epetra_LinearProblem>();
+    problem->SetOperator(
+      const_cast<Epetra_CrsMatrix *>(&monolithic.trilinos_matrix()));
+    problem->SetLHS(&mono_x.trilinos_vector());
+    problem->SetRHS(&mono_b.trilinos_vector());
+    Amesos factory;
+    const std::string name =
+      parameters.direct_package == DirectSolverPackage::mumps ? "Amesos_Mumps" :
+                                                                "Amesos_Klu";
+    amesos.reset(factory.Create(name.c_str(), *problem));
+    AssertThrow(amesos != nullptr,
+                ExcMessage("Linear solver/Direct solver: " + name +
+                           " is not available in this Trilinos."));
+    symbolic_done = false;
+  }
+
+  void
+  LinearSolver::factorize(const MatrixType                     &J,
+                          const TrilinosWrappers::SparseMatrix &pressure_mass)
+  {
+    matrix     = &J;
+    factorized = false;
+    if (iterative)
+      build_preconditioner(J, pressure_mass);
+    else
+      factorize_direct(J);
+    factorized = true;
+  }
+
+  void
+  LinearSolver::factorize_direct(const MatrixType &J)
+  {
+    TimerOutput::Scope timer_section(
+      timer,
+      std::string("Factorise (") + package_name(parameters.direct_package) +
+        ")");
+    const bool serial =
+      parameters.direct_package == DirectSolverPackage::umfpack;
+    std::vector<types::global_dof_index> columns;
+    std::vector<double>                  values;
+    types::global_dof_index              row_offset = 0;
+    for (unsigned int b = 0; b < J.n_block_rows(); ++b)
+      {
+        types::global_dof_index column_offset = 0;
+        for (unsigned int c = 0; c < J.n_block_cols(); ++c)
+          {
+            const Epetra_CrsMatrix &block = J.block(b, c).trilinos_matrix();
+            for (int local_row = 0; local_row < block.NumMyRows(); ++local_row)
+              {
+                int     n;
+                double *row_values;
+                int    *row_columns;
+                block.ExtractMyRowView(local_row, n, row_values, row_columns);
+                const types::global_dof_index row =
+                  row_offset + block.GRID(local_row);
+                columns.resize(n);
+                for (int k = 0; k < n; ++k)
+                  columns[k] =
+                    column_offset + block.ColMap().GID(row_columns[k]);
+                if (serial)
+                  for (int k = 0; k < n; ++k)
+                    serial_matrix.set(row, columns[k], row_values[k]);
+                else
+                  monolithic.set(row, n, columns.data(), row_values, false);
+              }
+            column_offset += J.block(b, c).n();
+          }
+        row_offset += J.block(b, 0).m();
+      }
+    if (serial)
+      {
+        umfpack.factorize(serial_matrix);
+        return;
+      }
+    monolithic.compress(VectorOperation::insert);
+    // The sparsity never changes: the symbolic factorisation (ordering and
+    // analysis, on the first Jacobian's values) is done once.
+    if (!symbolic_done)
+      {
+        AssertThrow(amesos->SymbolicFactorization() == 0,
+                    ExcMessage("The symbolic factorisation of the Jacobian "
+                               "failed."));
+        symbolic_done = true;
+      }
+    AssertThrow(amesos->NumericFactorization() == 0,
+                ExcMessage(std::string(package_name(
+                             parameters.direct_package)) +
+                           ": the numerical factorisation of the Jacobian "
+                           "failed (a singular Jacobian)."));
+  }
+
+  void
+  LinearSolver::build_preconditioner(
+    const MatrixType                     &J,
+    const TrilinosWrappers::SparseMatrix &pressure_mass)
+  {
+    TimerOutput::Scope    timer_section(timer, "Build preconditioner (AMG)");
+    const Discretisation &d = discretisation;
+    const TrilinosWrappers::SparseMatrix &A = J.block(0, 0);
+    // Near-null space of the displacement block: three translations and
+    // three rotations about the centroid of the mesh.
+    if (!rigid_body_modes)
+      {
+        std::map<types::global_dof_index, Point<3>> support_points;
+        std::vector<bool> displacement(d.fe->n_components(), false);
+        displacement[0] = displacement[1] = displacement[2] = true;
+        DoFTools::map_dofs_to_support_points(*d.mapping,
+                                             d.dof_handler,
+                                             support_points,
+                                             ComponentMask(displacement));
+        Point<3> centre;
+        for (const auto &vertex : d.triangulation.get_vertices())
+          centre += vertex / double(d.triangulation.n_vertices());
+        const Epetra_Map &map = A.trilinos_matrix().RowMap();
+        rigid_body_modes      = std::make_unique<Epetra_MultiVector>(map, 6);
+        for (unsigned int c = 0; c < 3; ++c)
+          {
+            std::vector<bool> mask(d.fe->n_components(), false);
+            mask[c]                 = true;
+            const IndexSet dofs_c = DoFTools::extract_dofs(d.dof_handler,
+                                                           ComponentMask(mask));
+            for (const auto i : dofs_c)
+              {
+                const int lid = map.LID(static_cast<int>(i));
+                Assert(lid >= 0, ExcInternalError());
+                const Tensor<1, 3> x = support_points.at(i) - centre;
+                (*rigid_body_modes)[c][lid] = 1.;
+                // Rotations e_k x x: component c of e_0 x x = (0, -x2, x1),
+                // e_1 x x = (x2, 0, -x0), e_2 x x = (-x1, x0, 0).
+                const double rotation[3][3] = {{0., -x[2], x[1]},
+                                               {x[2], 0., -x[0]},
+                                               {-x[1], x[0], 0.}};
+                for (unsigned int k = 0; k < 3; ++k)
+                  (*rigid_body_modes)[3 + k][lid] = rotation[k][c];
+              }
+          }
+      }
+    TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic              = true;
+    data.higher_order_elements = d.fe->degree > 1;
+    data.smoother_sweeps       = parameters.amg_smoother_sweeps;
+    data.aggregation_threshold = parameters.amg_aggregation_threshold;
+    Teuchos::ParameterList              list;
+    std::unique_ptr<Epetra_MultiVector> unused;
+    data.set_parameters(list, unused, A);
+    // The displacement DoFs of a support point are numbered consecutively
+    // (x, y, z): ML aggregates the nodes as blocks of three equations.
+    list.set("PDE equations", 3);
+    list.set("null space: type", "pre-computed");
+    list.set("null space: dimension", rigid_body_modes->NumVectors());
+    list.set("null space: vectors", rigid_body_modes->Values());
+    amg.initialize(A, list);
+    if (d.mixed())
+      mass_preconditioner.initialize(pressure_mass);
+  }
+
+  // P^-1 [r_u; r_p]: y_p = S~^-1 r_p, then y_u = A~^-1 (r_u - G y_p).
+  void
+  LinearSolver::vmult_preconditioner(VectorType &dst, const VectorType &src) const
+  {
+    if (!discretisation.mixed())
+      {
+        amg.vmult(dst.block(0), src.block(0));
+        return;
+      }
+    mass_preconditioner.vmult(dst.block(1), src.block(1));
+    dst.block(1) *= -1.;
+    tmp.reinit(src.block(0), true);
+    matrix->block(0, 1).vmult(tmp, dst.block(1));
+    tmp.sadd(-1., 1., src.block(0));
+    amg.vmult(dst.block(0), tmp);
+  }
+
+  unsigned int
+  LinearSolver::solve(const VectorType &b,
+                      VectorType       &x,
+                      const double      kinsol_tolerance)
+  {
+    Assert(factorized, ExcInternalError());
+    if (!iterative)
+      {
+        TimerOutput::Scope timer_section(
+          timer,
+          std::string("Solve (") + package_name(parameters.direct_package) +
+            ")");
+        if (parameters.direct_package == DirectSolverPackage::umfpack)
+          {
+            Vector<double> full(b.size());
+            types::global_dof_index offset = 0;
+            for (unsigned int k = 0; k < b.n_blocks(); ++k)
+              {
+                std::copy(b.block(k).begin(),
+                          b.block(k).end(),
+                          full.begin() + offset);
+                offset += b.block(k).size();
+              }
+            umfpack.solve(full);
+            offset = 0;
+            for (unsigned int k = 0; k < x.n_blocks(); ++k)
+              {
+                std::copy(full.begin() + offset,
+                          full.begin() + offset + x.block(k).size(),
+                          x.block(k).begin());
+                offset += x.block(k).size();
+              }
+            return 1;
+          }
+        // The owned entries of the blocks in sequence are the owned entries
+        // of the monolithic vector.
+        double *out = mono_b.begin();
+        for (unsigned int k = 0; k < b.n_blocks(); ++k)
+          out = std::copy(b.block(k).begin(), b.block(k).end(), out);
+        AssertThrow(amesos->Solve() == 0,
+                    ExcMessage("The direct solve with the factorised "
+                               "Jacobian failed."));
+        const double *in = mono_x.begin();
+        for (unsigned int k = 0; k < x.n_blocks(); ++k)
+          {
+            std::copy(in, in + x.block(k).locally_owned_size(), x.block(k).begin());
+            in += x.block(k).locally_owned_size();
+          }
+        return 1;
+      }
+
+    TimerOutput::Scope timer_section(timer, "Solve (FGMRES)");
+    double tolerance = parameters.relative_tolerance * b.l2_norm();
+    if (parameters.inexact_newton)
+      tolerance = std::max(tolerance, kinsol_tolerance);
+    SolverControl control(parameters.max_iterations, tolerance);
+    SolverFGMRES<VectorType> fgmres(
+      control, SolverFGMRES<VectorType>::AdditionalData(100));
+    struct Preconditioner
+    {
+      const LinearSolver &solver;
+      void
+      vmult(VectorType &dst, const VectorType &src) const
+      {
+        solver.vmult_preconditioner(dst, src);
+      }
+    } preconditioner{*this};
+    x = 0;
+    fgmres.solve(*matrix, x, b, preconditioner);
+    return control.last_step();
+  }
+} // namespace sarcomere
