@@ -31,12 +31,17 @@ iterative="Linear solver/Type=iterative"
 # DoFs.
 m11="Mesh/Ellipsoid transmural cells=1;Mesh/Ellipsoid surface refinements=1"  # 20 cells, 851 DoFs
 m32="Mesh/Ellipsoid transmural cells=3;Mesh/Ellipsoid surface refinements=2"  # 240 cells, 7,433 DoFs
-m62="Mesh/Ellipsoid transmural cells=6;Mesh/Ellipsoid surface refinements=2"  # 480 cells, 13,766 DoFs
 m33="Mesh/Ellipsoid transmural cells=3;Mesh/Ellipsoid surface refinements=3"  # 960 cells, 28,921 DoFs
 m63="Mesh/Ellipsoid transmural cells=6;Mesh/Ellipsoid surface refinements=3"  # 1,920 cells, 53,566 DoFs
 m123="Mesh/Ellipsoid transmural cells=12;Mesh/Ellipsoid surface refinements=3" # 3,840 cells, 102,856 DoFs
-m124="Mesh/Ellipsoid transmural cells=12;Mesh/Ellipsoid surface refinements=4;Time/End time=0.1" # 15,360 cells, 405,944 DoFs
-m85="Mesh/Ellipsoid transmural cells=8;Mesh/Ellipsoid surface refinements=5;Time/End time=0.1"   # 40,960 cells, 1,097,724 DoFs
+m124="Mesh/Ellipsoid transmural cells=12;Mesh/Ellipsoid surface refinements=4" # 15,360 cells, 405,944 DoFs
+m85="Mesh/Ellipsoid transmural cells=8;Mesh/Ellipsoid surface refinements=5"   # 40,960 cells, 1,097,724 DoFs
+# The first load step only (its Newton iterations give the cost per
+# iteration; a failed solve ends the run instead of halving the step).
+first="Time/End time=0.1;Time/Maximum step cuts=0"
+# The two largest meshes: Newton to 1e-4 of the first residual (fewer
+# iterations of the same cost).
+firstq="$first;Nonlinear solver/Relative tolerance=1e-4"
 # label | solver settings | mesh settings | np (settings separated by ';')
 runs=(
   "MUMPS (1,1)|$mumps|$m11|1"
@@ -47,30 +52,22 @@ runs=(
   "MUMPS (3,2)|$mumps|$m32|1"
   "MUMPS (3,2)|$mumps|$m32|2"
   "UMFPACK (3,2)|$umfpack|$m32|1"
-  "FGMRES+AMG (3,2)|$iterative|$m32|1"
-  "FGMRES+AMG (3,2)|$iterative|$m32|2"
-  "MUMPS (6,2)|$mumps|$m62|1"
-  "MUMPS (6,2)|$mumps|$m62|2"
-  "UMFPACK (6,2)|$umfpack|$m62|1"
-  "FGMRES+AMG (6,2)|$iterative|$m62|1"
-  "FGMRES+AMG (6,2)|$iterative|$m62|2"
+  "FGMRES+AMG (3,2), first step|$iterative;$first|$m32|1"
+  "FGMRES+AMG (3,2), first step|$iterative;$first|$m32|2"
   "MUMPS (3,3)|$mumps|$m33|1"
   "MUMPS (3,3)|$mumps|$m33|2"
   "UMFPACK (3,3)|$umfpack|$m33|1"
-  "FGMRES+AMG (3,3)|$iterative|$m33|1"
-  "FGMRES+AMG (3,3)|$iterative|$m33|2"
-  "MUMPS (6,3)|$mumps|$m63|1"
-  "MUMPS (6,3)|$mumps|$m63|2"
-  "FGMRES+AMG (6,3)|$iterative|$m63|1"
-  "FGMRES+AMG (6,3)|$iterative|$m63|2"
-  "MUMPS (12,3)|$mumps|$m123|1"
-  "MUMPS (12,3)|$mumps|$m123|2"
-  "FGMRES+AMG (12,3)|$iterative|$m123|1"
-  "FGMRES+AMG (12,3)|$iterative|$m123|2"
-  "FGMRES+AMG (12,4), first step only|$iterative|$m124|1"
-  "FGMRES+AMG (12,4), first step only|$iterative|$m124|2"
-  "FGMRES+AMG (8,5), first step only|$iterative|$m85|1"
-  "FGMRES+AMG (8,5), first step only|$iterative|$m85|2"
+  "FGMRES+AMG (3,3), first step|$iterative;$first|$m33|1"
+  "MUMPS (6,3), first step|$mumps;$first|$m63|1"
+  "MUMPS (6,3), first step|$mumps;$first|$m63|2"
+  "FGMRES+AMG (6,3), first step|$iterative;$first|$m63|1"
+  "MUMPS (12,3), first step|$mumps;$first|$m123|1"
+  "FGMRES+AMG (12,3), first step|$iterative;$first|$m123|1"
+  "FGMRES+AMG (12,3), first step|$iterative;$first|$m123|2"
+  "FGMRES+AMG (12,4), first step to 1e-4|$iterative;$firstq|$m124|1"
+  "FGMRES+AMG (12,4), first step to 1e-4|$iterative;$firstq|$m124|2"
+  "FGMRES+AMG (8,5), first step to 1e-4|$iterative;$firstq|$m85|2"
+  "FGMRES+AMG (8,5), first step to 1e-4|$iterative;$firstq|$m85|1"
 )
 if [[ $max_rows == *-* ]]; then
   runs=("${runs[@]:$((${max_rows%-*} - 1)):$((${max_rows#*-} - ${max_rows%-*} + 1))}")
@@ -118,7 +115,7 @@ for entry in "${runs[@]}"; do
   done
   command="$shown_exe $scene$shown"
   [ "$np" -eq 1 ] || command="mpirun -np $np --oversubscribe $command"
-  if [[ $solver_settings == *iterative* ]]; then solver=FGMRES+AMG; else solver=${solver_settings##*=}; fi
+  if [[ $solver_settings =~ Direct\ solver=([A-Z]+) ]]; then solver=${BASH_REMATCH[1]}; else solver=FGMRES+AMG; fi
   echo "[$n/${#runs[@]}] $label, np $np" >&2
   run "$scene" "${args[@]}"
   out=$work/$n.out

@@ -5,8 +5,9 @@
 // coordinate); with exact Newton the Newton iteration counts agree exactly.
 // With kept Jacobians the runs agree to the Newton tolerance. Residual
 // columns (round-off of the sums in another order) and FGMRES iteration
-// counts (the AMG hierarchy depends on the partition) are not compared. Also checks that the parallel run wrote one VTU piece
-// per rank and the PVTU record naming them.
+// counts (the AMG hierarchy depends on the partition) are not compared. Also
+// checks that the parallel run wrote one VTU piece per rank and the PVTU record
+// naming them.
 #include <deal.II/base/utilities.h>
 
 #include <algorithm>
@@ -139,12 +140,10 @@ main()
           true);
   compare("problem2_iterative",
           tests + "land2015_problem2_coarse.prm",
-          exact + " --set \"Linear solver/Type=iterative\"",
+          exact + " --set \"Linear solver/Type=iterative\"" +
+            " --set \"Linear solver/Relative tolerance=1e-10\"",
           true);
-  compare("beam_twitch_exact",
-          tests + "beam_twitch_coarse.prm",
-          exact,
-          true);
+  compare("beam_twitch_exact", tests + "beam_twitch_coarse.prm", exact, true);
   // Kept Jacobians: the ranks' sums in another order can change when a
   // Jacobian is rebuilt, so the runs agree to the Newton tolerance.
   compare("beam_twitch_adaptive",

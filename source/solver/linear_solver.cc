@@ -6,13 +6,13 @@
 
 #include <sarcomere/solver/linear_solver.h>
 
+#include <algorithm>
+#include <map>
+
 #include <Amesos.h>
 #include <Epetra_LinearProblem.h>
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
-
-#include <algorithm>
-#include <map>
 
 namespace sarcomere
 {
@@ -47,10 +47,9 @@ namespace sarcomere
   LinearSolver::setup()
   {
     const auto n_dofs = discretisation.dof_handler.n_dofs();
-    iterative =
-      parameters.type == LinearSolverType::iterative ||
-      (parameters.type == LinearSolverType::automatic &&
-       n_dofs > parameters.direct_dof_limit);
+    iterative         = parameters.type == LinearSolverType::iterative ||
+                (parameters.type == LinearSolverType::automatic &&
+                 n_dofs > parameters.direct_dof_limit);
     factorized = false;
     const unsigned int n_ranks =
       Utilities::MPI::n_mpi_processes(discretisation.mpi_communicator);
@@ -59,8 +58,7 @@ namespace sarcomere
                   n_ranks == 1,
                 ExcMessage("Linear solver/Direct solver = UMFPACK runs on one "
                            "MPI rank only; this run has " +
-                           std::to_string(n_ranks) +
-                           ": choose MUMPS or KLU."));
+                           std::to_string(n_ranks) + ": choose MUMPS or KLU."));
     if (!iterative)
       setup_monolithic();
   }
@@ -69,8 +67,7 @@ namespace sarcomere
   LinearSolver::description() const
   {
     if (!iterative)
-      return std::string(package_name(parameters.direct_package)) +
-             " (direct)";
+      return std::string(package_name(parameters.direct_package)) + " (direct)";
     return discretisation.mixed() ?
              "FGMRES, block preconditioner: AMG / weighted pressure mass" :
              "FGMRES, AMG preconditioner";
@@ -97,12 +94,12 @@ namespace sarcomere
                                               d.owned_dofs,
                                               d.relevant_dofs,
                                               d.mpi_communicator);
-    DoFTools::make_sparsity_pattern(
-      d.dof_handler,
-      pattern,
-      d.zero_constraints,
-      false,
-      Utilities::MPI::this_mpi_process(d.mpi_communicator));
+    DoFTools::make_sparsity_pattern(d.dof_handler,
+                                    pattern,
+                                    d.zero_constraints,
+                                    false,
+                                    Utilities::MPI::this_mpi_process(
+                                      d.mpi_communicator));
     pattern.compress();
     monolithic.reinit(pattern);
     mono_x.reinit(d.owned_dofs, d.mpi_communicator);
@@ -112,7 +109,7 @@ namespace sarcomere
       const_cast<Epetra_CrsMatrix *>(&monolithic.trilinos_matrix()));
     problem->SetLHS(&mono_x.trilinos_vector());
     problem->SetRHS(&mono_b.trilinos_vector());
-    Amesos factory;
+    Amesos            factory;
     const std::string name =
       parameters.direct_package == DirectSolverPackage::mumps ? "Amesos_Mumps" :
                                                                 "Amesos_Klu";
@@ -139,11 +136,11 @@ namespace sarcomere
   void
   LinearSolver::factorize_direct(const MatrixType &J)
   {
-    TimerOutput::Scope timer_section(
-      timer,
-      std::string("Factorise (") + package_name(parameters.direct_package) +
-        ")");
-    const bool serial =
+    TimerOutput::Scope timer_section(timer,
+                                     std::string("Factorise (") +
+                                       package_name(parameters.direct_package) +
+                                       ")");
+    const bool         serial =
       parameters.direct_package == DirectSolverPackage::umfpack;
     std::vector<types::global_dof_index> columns;
     std::vector<double>                  values;
@@ -192,10 +189,10 @@ namespace sarcomere
         symbolic_done = true;
       }
     AssertThrow(amesos->NumericFactorization() == 0,
-                ExcMessage(std::string(package_name(
-                             parameters.direct_package)) +
-                           ": the numerical factorisation of the Jacobian "
-                           "failed (a singular Jacobian)."));
+                ExcMessage(
+                  std::string(package_name(parameters.direct_package)) +
+                  ": the numerical factorisation of the Jacobian "
+                  "failed (a singular Jacobian)."));
   }
 
   void
@@ -204,7 +201,7 @@ namespace sarcomere
     const TrilinosWrappers::SparseMatrix &pressure_mass)
   {
     TimerOutput::Scope    timer_section(timer, "Build preconditioner (AMG)");
-    const Discretisation &d = discretisation;
+    const Discretisation &d                 = discretisation;
     const TrilinosWrappers::SparseMatrix &A = J.block(0, 0);
     // Near-null space of the displacement block: three translations and
     // three rotations about the centroid of the mesh.
@@ -225,14 +222,14 @@ namespace sarcomere
         for (unsigned int c = 0; c < 3; ++c)
           {
             std::vector<bool> mask(d.fe->n_components(), false);
-            mask[c]                 = true;
-            const IndexSet dofs_c = DoFTools::extract_dofs(d.dof_handler,
-                                                           ComponentMask(mask));
+            mask[c] = true;
+            const IndexSet dofs_c =
+              DoFTools::extract_dofs(d.dof_handler, ComponentMask(mask));
             for (const auto i : dofs_c)
               {
                 const int lid = map.LID(static_cast<int>(i));
                 Assert(lid >= 0, ExcInternalError());
-                const Tensor<1, 3> x = support_points.at(i) - centre;
+                const Tensor<1, 3> x        = support_points.at(i) - centre;
                 (*rigid_body_modes)[c][lid] = 1.;
                 // Rotations e_k x x: component c of e_0 x x = (0, -x2, x1),
                 // e_1 x x = (x2, 0, -x0), e_2 x x = (-x1, x0, 0).
@@ -265,7 +262,8 @@ namespace sarcomere
 
   // P^-1 [r_u; r_p]: y_p = S~^-1 r_p, then y_u = A~^-1 (r_u - G y_p).
   void
-  LinearSolver::vmult_preconditioner(VectorType &dst, const VectorType &src) const
+  LinearSolver::vmult_preconditioner(VectorType       &dst,
+                                     const VectorType &src) const
   {
     if (!discretisation.mixed())
       {
@@ -294,7 +292,7 @@ namespace sarcomere
             ")");
         if (parameters.direct_package == DirectSolverPackage::umfpack)
           {
-            Vector<double> full(b.size());
+            Vector<double>          full(b.size());
             types::global_dof_index offset = 0;
             for (unsigned int k = 0; k < b.n_blocks(); ++k)
               {
@@ -325,17 +323,19 @@ namespace sarcomere
         const double *in = mono_x.begin();
         for (unsigned int k = 0; k < x.n_blocks(); ++k)
           {
-            std::copy(in, in + x.block(k).locally_owned_size(), x.block(k).begin());
+            std::copy(in,
+                      in + x.block(k).locally_owned_size(),
+                      x.block(k).begin());
             in += x.block(k).locally_owned_size();
           }
         return 1;
       }
 
     TimerOutput::Scope timer_section(timer, "Solve (FGMRES)");
-    double tolerance = parameters.relative_tolerance * b.l2_norm();
+    double             tolerance = parameters.relative_tolerance * b.l2_norm();
     if (parameters.inexact_newton)
       tolerance = std::max(tolerance, kinsol_tolerance);
-    SolverControl control(parameters.max_iterations, tolerance);
+    SolverControl            control(parameters.max_iterations, tolerance);
     SolverFGMRES<VectorType> fgmres(
       control, SolverFGMRES<VectorType>::AdditionalData(100));
     struct Preconditioner

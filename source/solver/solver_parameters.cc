@@ -186,16 +186,20 @@ namespace sarcomere
                         "kept while the sparsity is unchanged), KLU (Amesos, "
                         "serial on rank 0) or UMFPACK (one rank only).");
       prm.declare_entry("Direct solver DoF limit",
-                        "60000",
+                        "100000",
                         Patterns::Integer(0),
                         "With Type = automatic: the largest problem solved "
                         "with the direct solver [DoFs].");
       prm.declare_entry("Relative tolerance",
-                        "1e-8",
+                        "1e-3",
                         Patterns::Double(0, 1),
                         "FGMRES stops when the 2-norm of the linear residual "
-                        "is below this fraction of the right-hand side's "
-                        "[-].");
+                        "is below this fraction of the right-hand side's. "
+                        "With kept Jacobians Newton converges linearly "
+                        "anyway, at the same rate down to about 1e-3 "
+                        "(doc/solvers.md); with Nonlinear solver/Jacobian "
+                        "update = every iteration, 1e-8 keeps quadratic "
+                        "convergence [-].");
       prm.declare_entry("Maximum iterations",
                         "500",
                         Patterns::Integer(1),

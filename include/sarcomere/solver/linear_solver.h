@@ -110,9 +110,9 @@ namespace sarcomere
     SparseDirectUMFPACK                   umfpack;
 
     // Iterative.
-    TrilinosWrappers::PreconditionAMG   amg;
-    TrilinosWrappers::PreconditionILU   mass_preconditioner;
-    std::unique_ptr<Epetra_MultiVector> rigid_body_modes;
+    TrilinosWrappers::PreconditionAMG     amg;
+    TrilinosWrappers::PreconditionILU     mass_preconditioner;
+    std::unique_ptr<Epetra_MultiVector>   rigid_body_modes;
     mutable TrilinosWrappers::MPI::Vector tmp;
   };
 } // namespace sarcomere
