@@ -2,6 +2,7 @@
 // iteration of compressible neo-Hooke with the Sacado tangent against the
 // hand-coded one, on the same mesh and state, one thread.
 //   build/benchmarks/assembly_ad_overhead [subdivisions] [degree]
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
 #include <deal.II/base/timer.h>
 
@@ -34,10 +35,10 @@ namespace
     Solid solid(scene);
     solid.setup();
     std::mt19937                           rng(1);
-    std::uniform_real_distribution<double> uniform(-0.02, 0.02);
-    for (auto &value : solid.get_solution())
+    std::uniform_real_distribution<double> uniform(-0.005, 0.005);
+    for (auto &&value : solid.get_solution())
       value = uniform(rng);
-    Vector<double> residual;
+    VectorType residual;
     Timer          timer;
     for (unsigned int i = 0; i < repetitions; ++i)
       solid.assemble(solid.get_solution(),
@@ -59,6 +60,8 @@ namespace
 int
 main(int argc, char **argv)
 {
+  // The Trilinos linear algebra needs MPI.
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv);
   const unsigned int n      = argc > 1 ? std::stoi(argv[1]) : 8;
   const unsigned int degree = argc > 2 ? std::stoi(argv[2]) : 2;
   MultithreadInfo::set_thread_limit(1);
