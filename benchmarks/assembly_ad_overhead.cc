@@ -39,7 +39,7 @@ namespace
     for (auto &&value : solid.get_solution())
       value = uniform(rng);
     VectorType residual;
-    Timer          timer;
+    Timer      timer;
     for (unsigned int i = 0; i < repetitions; ++i)
       solid.assemble(solid.get_solution(),
                      1.0,
@@ -62,8 +62,8 @@ main(int argc, char **argv)
 {
   // The Trilinos linear algebra needs MPI.
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv);
-  const unsigned int n      = argc > 1 ? std::stoi(argv[1]) : 8;
-  const unsigned int degree = argc > 2 ? std::stoi(argv[2]) : 2;
+  const unsigned int               n      = argc > 1 ? std::stoi(argv[1]) : 8;
+  const unsigned int               degree = argc > 2 ? std::stoi(argv[2]) : 2;
   MultithreadInfo::set_thread_limit(1);
   const std::string file = "assembly_ad_overhead.prm";
   {
