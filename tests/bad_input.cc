@@ -67,15 +67,6 @@ namespace
         << "$EndElements\n";
     return msh.str();
   }
-
-  std::string
-  read_file(const std::string &name)
-  {
-    std::ifstream     in(name);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
 } // namespace
 
 int

@@ -152,13 +152,11 @@ main()
           false,
           1e-8);
 
-  const std::string pvtu = "beam_twitch_adaptive_np2/solution-00000.pvtu";
-  std::ifstream     in(pvtu);
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text =
+    read_file("beam_twitch_adaptive_np2/solution-00000.pvtu");
   const bool pieces =
-    text.str().find("solution-00000.0000.vtu") != std::string::npos &&
-    text.str().find("solution-00000.0001.vtu") != std::string::npos &&
+    text.find("solution-00000.0000.vtu") != std::string::npos &&
+    text.find("solution-00000.0001.vtu") != std::string::npos &&
     std::filesystem::exists("beam_twitch_adaptive_np2/solution-00000.0001.vtu");
   deallog << "PVTU record of two pieces, both written: "
           << (pieces ? "yes" : "NO") << std::endl;

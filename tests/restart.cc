@@ -18,15 +18,6 @@ namespace
     std::string(SARCOMERE_SOURCE_DIR) + "/tests/beam_twitch_coarse.prm";
   const std::string exe = SARCOMERE_EXECUTABLE;
 
-  std::string
-  read(const std::string &file)
-  {
-    std::ifstream      in(file);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
   int
   shell(const std::string &command)
   {
@@ -54,7 +45,7 @@ namespace
   bool
   complete_output(const std::string &directory)
   {
-    const std::string pvd = read(directory + "/solution.pvd");
+    const std::string pvd = read_file(directory + "/solution.pvd");
     if (pvd.find("</VTKFile>") == std::string::npos)
       return false;
     for (std::size_t at = pvd.find("file=\""); at != std::string::npos;
@@ -62,7 +53,7 @@ namespace
       {
                     const std::size_t end  = pvd.find('"', at + 6);
                     const std::string name = pvd.substr(at + 6, end - at - 6);
-                    if (read(directory + "/" + name).find("</VTKFile>") ==
+                    if (read_file(directory + "/" + name).find("</VTKFile>") ==
             std::string::npos)
           return false;
       }
@@ -75,7 +66,7 @@ main()
 {
   LogInitializer log;
   shell(run("full", "--set \"Output/Write VTU=false\""));
-  const std::string full = read("full/statistics.csv");
+  const std::string full = read_file("full/statistics.csv");
   deallog << "uninterrupted run: "
           << std::count(full.begin(), full.end(), '\n') - 1 << " rows"
           << std::endl;
@@ -87,7 +78,8 @@ main()
     shell(run("killed", "--set \"Output/Write VTU=false\" --resume"));
   deallog << "killed and resumed: exit status " << resumed
           << ", statistics.csv "
-          << (read("killed/statistics.csv") == full ? "identical" : "DIFFERENT")
+          << (read_file("killed/statistics.csv") == full ? "identical" :
+                                                           "DIFFERENT")
           << std::endl;
 
   // A run that ended at t = 0.3, continued to the end time of the scene.
@@ -95,8 +87,8 @@ main()
             "--set \"Output/Write VTU=false\" --set \"Time/End time=0.3\""));
   shell(run("extended", "--set \"Output/Write VTU=false\" --resume"));
   deallog << "ended early and resumed: statistics.csv "
-          << (read("extended/statistics.csv") == full ? "identical" :
-                                                        "DIFFERENT")
+          << (read_file("extended/statistics.csv") == full ? "identical" :
+                                                             "DIFFERENT")
           << std::endl;
 
   // The newest checkpoint damaged: the one before it is taken.
@@ -114,8 +106,8 @@ main()
                 ", resumed at step 50" :
                 ", NOT at step 50")
           << ", statistics.csv "
-          << (read("damaged/statistics.csv") == full ? "identical" :
-                                                       "DIFFERENT")
+          << (read_file("damaged/statistics.csv") == full ? "identical" :
+                                                            "DIFFERENT")
           << std::endl;
 
   // Kills during output, at different moments.
@@ -143,9 +135,9 @@ main()
                " > second.log 2>&1\n");
   shell("flock busy/.sarcomere.lock bash second.sh; echo $? > second.status");
   deallog << "second run while the folder is locked: exit status "
-          << Utilities::trim(read("second.status"))
+          << Utilities::trim(read_file("second.status"))
           << ", message names the folder: "
-          << (read("second.log")
+          << (read_file("second.log")
                     .find(
                       "Another run is writing into Output/Directory busy") !=
                   std::string::npos ?
@@ -178,8 +170,8 @@ main()
     leftovers =
       leftovers || entry.path().string().find(".tmp.") != std::string::npos;
   deallog << "VTU write error: exit status "
-          << Utilities::trim(read("full_disk.status")) << ", "
-          << message(read("full_disk.log"))
+          << Utilities::trim(read_file("full_disk.status")) << ", "
+          << message(read_file("full_disk.log"))
           << "temporary files left: " << (leftovers ? "YES" : "no")
           << std::endl;
   shell("(ulimit -f 1; export PMIX_MCA_gds=hash; trap \"\" XFSZ; " + exe + " " +
@@ -187,10 +179,10 @@ main()
         " --set Output/Directory=full_statistics --set \"Output/Write "
         "VTU=false\" 2>&1; echo $? > full_statistics.status) | cat > "
         "full_statistics.log");
-  const std::string rows = read("full_statistics/statistics.csv");
+  const std::string rows = read_file("full_statistics/statistics.csv");
   deallog << "statistics.csv write error: exit status "
-          << Utilities::trim(read("full_statistics.status")) << ", "
-          << message(read("full_statistics.log")) << "rows kept "
+          << Utilities::trim(read_file("full_statistics.status")) << ", "
+          << message(read_file("full_statistics.log")) << "rows kept "
           << std::count(rows.begin(), rows.end(), '\n') - 1
           << ", each complete and equal to "
           << "the uninterrupted run's: "

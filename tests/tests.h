@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iomanip>
 #include <memory>
+#include <sstream>
 #include <string>
 
 using namespace dealii;
@@ -65,6 +66,16 @@ run_sarcomere(const std::string &arguments, std::string &captured)
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+
+// The whole content of the file `name` (empty if it cannot be read).
+inline std::string
+read_file(const std::string &name)
+{
+  std::ifstream      in(name);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 // Writes `content` to the file `name` in the working directory.
 inline void

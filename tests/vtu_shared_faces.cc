@@ -290,10 +290,7 @@ main()
           << solid.get_discretisation().triangulation.n_active_cells()
           << ", t = " << solid.get_time() << std::endl;
 
-  std::ifstream      in("vtu/solution-00002.vtu");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string file = buffer.str();
+  const std::string file = read_file("vtu/solution-00002.vtu");
   AssertThrow(!file.empty(),
               ExcMessage("vtu/solution-00002.vtu was not written"));
   const auto        piece = file.find("<Piece");
