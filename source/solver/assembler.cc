@@ -268,10 +268,7 @@ namespace sarcomere
     TimerOutput::Scope timer_section(timer,
                                      matrix ? "Assemble Jacobian" :
                                               "Assemble residual");
-    // The values of u on the locally owned cells, ghost entries included.
-    if (ghosted.size() != u.size() || !ghosted.has_ghost_elements())
-      discretisation.reinit_ghosted(ghosted);
-    ghosted = u;
+    update_ghosted(u);
     VectorType  local_residual;
     VectorType &rhs = residual ? *residual : local_residual;
     discretisation.reinit_owned(rhs);
@@ -352,12 +349,19 @@ namespace sarcomere
                              failure));
   }
 
+  // The values of u on the locally owned cells, ghost entries included.
   void
-  Assembler::commit(const VectorType &u)
+  Assembler::update_ghosted(const VectorType &u)
   {
     if (ghosted.size() != u.size() || !ghosted.has_ghost_elements())
       discretisation.reinit_ghosted(ghosted);
     ghosted = u;
+  }
+
+  void
+  Assembler::commit(const VectorType &u)
+  {
+    update_ghosted(u);
     FEValues<3>               fe_values(*discretisation.mapping,
                           *discretisation.fe,
                           discretisation.quadrature,

@@ -31,6 +31,27 @@ namespace sarcomere
             return "UMFPACK";
         }
     }
+
+    // The owned entries of the blocks of v in sequence are the owned
+    // entries of one vector on all DoFs (the monolithic matrix's, or the
+    // serial one on a single rank), and back.
+    void
+    flatten(const VectorType &v, double *out)
+    {
+      for (unsigned int k = 0; k < v.n_blocks(); ++k)
+        out = std::copy(v.block(k).begin(), v.block(k).end(), out);
+    }
+
+    void
+    unflatten(const double *in, VectorType &v)
+    {
+      for (unsigned int k = 0; k < v.n_blocks(); ++k)
+        {
+          const auto n = v.block(k).locally_owned_size();
+          std::copy(in, in + n, v.block(k).begin());
+          in += n;
+        }
+    }
   } // namespace
 
   LinearSolver::LinearSolver(const LinearSolverParameters &parameters,
@@ -292,42 +313,17 @@ namespace sarcomere
             ")");
         if (parameters.direct_package == DirectSolverPackage::umfpack)
           {
-            Vector<double>          full(b.size());
-            types::global_dof_index offset = 0;
-            for (unsigned int k = 0; k < b.n_blocks(); ++k)
-              {
-                std::copy(b.block(k).begin(),
-                          b.block(k).end(),
-                          full.begin() + offset);
-                offset += b.block(k).size();
-              }
+            Vector<double> full(b.size());
+            flatten(b, full.begin());
             umfpack.solve(full);
-            offset = 0;
-            for (unsigned int k = 0; k < x.n_blocks(); ++k)
-              {
-                std::copy(full.begin() + offset,
-                          full.begin() + offset + x.block(k).size(),
-                          x.block(k).begin());
-                offset += x.block(k).size();
-              }
+            unflatten(full.begin(), x);
             return 1;
           }
-        // The owned entries of the blocks in sequence are the owned entries
-        // of the monolithic vector.
-        double *out = mono_b.begin();
-        for (unsigned int k = 0; k < b.n_blocks(); ++k)
-          out = std::copy(b.block(k).begin(), b.block(k).end(), out);
+        flatten(b, mono_b.begin());
         AssertThrow(amesos->Solve() == 0,
                     ExcMessage("The direct solve with the factorised "
                                "Jacobian failed."));
-        const double *in = mono_x.begin();
-        for (unsigned int k = 0; k < x.n_blocks(); ++k)
-          {
-            std::copy(in,
-                      in + x.block(k).locally_owned_size(),
-                      x.block(k).begin());
-            in += x.block(k).locally_owned_size();
-          }
+        unflatten(mono_x.begin(), x);
         return 1;
       }
 

@@ -54,6 +54,10 @@ namespace sarcomere
     struct ScratchData;
     struct CopyData;
 
+    // ghosted = u, sized on first use.
+    void
+    update_ghosted(const VectorType &u);
+
     void
     local_assemble(const typename DoFHandler<3>::active_cell_iterator &cell,
                    ScratchData                                        &scratch,
