@@ -4,7 +4,7 @@
 # wall time, Newton iterations, the benchmark's point coordinates and their
 # error against the reference, each row with the command that reproduces it.
 # With a third argument, also writes the rows as CSV to that file (for
-# benchmarks/plot_work_precision.sh).
+# scripts/plot_statistics.py, doc/verification.md).
 #   benchmarks/land2015_refinement.sh problem1|problem2|problem3 [build/sarcomere] [rows.csv]
 set -euo pipefail
 problem=${1:-problem1}

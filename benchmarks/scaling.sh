@@ -6,7 +6,7 @@
 # or preconditioner set-up / solve), wall time and apex_endo z, each row with
 # the command that reproduces it. Then runs two other scenes once (np = 1).
 # With a second argument, also writes the rows as CSV (for
-# benchmarks/plot_scaling.sh); max_rows runs only the first max_rows rows, or
+# scripts/plot_statistics.py, doc/performance.md); max_rows runs only the first max_rows rows, or
 # rows FIRST to LAST (from 1) when given as FIRST-LAST (testing).
 #   benchmarks/scaling.sh [build/sarcomere] [rows.csv] [max_rows|FIRST-LAST]
 # SCENES="..." replaces the scenes of the second table (empty: none).
