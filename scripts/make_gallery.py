@@ -8,10 +8,11 @@ Each scene runs as it is, with only Output/Directory set to RUNS/SCENE (the
 solver replaces what an earlier gallery run left there); --render-only
 renders the runs already in RUNS. The picture of a scene is its deformed
 configuration (the mesh warped by the `displacement` point array) coloured
-by the fibre Cauchy stress (`fibre_stress`, as point or cell data), over the
-grey edges of the undeformed boundary, at the output step with the largest
-`mean_active_stress` in statistics.csv (the peak of contraction), or at the
-last output step when the scene has no active stress (the full load).
+by the fibre Cauchy stress (`fibre_stress`, point or cell data; the
+`active_stress` where the fibre stress is below a tenth of it), over the grey
+edges and silhouette of the undeformed boundary, at the output step with the
+largest `mean_active_stress` in statistics.csv (the peak of contraction), or
+at the last output step when the scene has no active stress (the full load).
 
 Needs VTK (Debian package python3-vtk9) for Debian's /usr/bin/python3.
 Debian's VTK renders through X: without a DISPLAY the pictures are rendered
@@ -30,7 +31,10 @@ import xml.etree.ElementTree as ElementTree
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WIDTH, HEIGHT = 480, 360
-FIELD = "fibre_stress"
+# The colour field: the fibre Cauchy stress, or the active stress where the
+# fibre stress is below a tenth of it (a freely shortening body carries
+# almost no total stress).
+FIELDS = ["fibre_stress", "active_stress"]
 
 
 def fail(message):
@@ -165,15 +169,28 @@ def surface(vtk, data):
     return filter.GetOutput()
 
 
+def colour_field(grid, path):
+    """The field of FIELDS to draw (as point or cell data); see FIELDS."""
+    largest = {}
+    for name in FIELDS:
+        for data in (grid.GetPointData(), grid.GetCellData()):
+            if data.GetArray(name) is not None:
+                low, high = data.GetArray(name).GetRange()
+                largest[name] = max(abs(low), abs(high))
+    if FIELDS[0] not in largest:
+        fail(f"{path}: no point or cell array '{FIELDS[0]}'")
+    if largest.get(FIELDS[1], 0) > 10 * largest[FIELDS[0]]:
+        return FIELDS[1]
+    return FIELDS[0]
+
+
 def render(scene, folder, png):
     import vtk
 
     t, path = chosen_step(folder)
     grid = read_grid(vtk, path)
-    if (grid.GetPointData().GetArray(FIELD) is None
-            and grid.GetCellData().GetArray(FIELD) is None):
-        fail(f"{path}: no point or cell array '{FIELD}'")
-    grid = merged(vtk, grid, FIELD)
+    field = colour_field(grid, path)
+    grid = merged(vtk, grid, field)
     undeformed = surface(vtk, grid)
     grid.GetPointData().SetActiveVectors("displacement")
     warp = vtk.vtkWarpVector()
@@ -182,7 +199,7 @@ def render(scene, folder, png):
     warp.Update()
     deformed = surface(vtk, warp.GetOutput())
 
-    low, high = deformed.GetCellData().GetArray(FIELD).GetRange()
+    low, high = deformed.GetCellData().GetArray(field).GetRange()
     if high - low <= 1e-3 * max(abs(low), abs(high)):  # a uniform field
         middle, half = (low + high) / 2, max(0.05 * abs(high), 1e-12)
         low, high = middle - half, middle + half
@@ -207,7 +224,7 @@ def render(scene, folder, png):
     mapper = vtk.vtkPolyDataMapper()
     mapper.SetInputData(deformed)
     mapper.SetScalarModeToUseCellFieldData()
-    mapper.SelectColorArray(FIELD)
+    mapper.SelectColorArray(field)
     mapper.SetLookupTable(table)
     mapper.SetScalarRange(low, high)
     mapper.ScalarVisibilityOn()
@@ -241,9 +258,9 @@ def render(scene, folder, png):
 
     bar = vtk.vtkScalarBarActor()
     bar.SetLookupTable(table)
-    bar.SetTitle("fibre stress" + stress_unit(folder))
+    bar.SetTitle(field.replace("_", " ") + stress_unit(folder))
     bar.SetNumberOfLabels(5)
-    bar.SetLabelFormat("%.3g")
+    bar.SetLabelFormat("%.4g")
     bar.SetPosition(0.1, 0.08)
     bar.SetWidth(0.8)
     bar.SetHeight(0.8)
