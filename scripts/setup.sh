@@ -8,9 +8,13 @@ cd "$(dirname "$0")/.."
 action=${1:-run}
 
 # OpenBLAS replaces the reference BLAS under MUMPS and UMFPACK (3-5 times
-# faster factorisations); openmpi-bin provides mpirun.
+# faster factorisations); openmpi-bin provides mpirun. Debian's python3 with
+# matplotlib and numpy draws the plots (scripts/plot_statistics.py), with VTK
+# under a virtual X server the gallery (scripts/make_gallery.py), with h5py
+# the test files (scripts/make_test_fields.py).
 packages=(cmake make g++ perl ccache numdiff clang-format libdeal.ii-dev
-  libopenblas0-pthread openmpi-bin)
+  libopenblas0-pthread openmpi-bin python3 python3-numpy python3-matplotlib
+  python3-h5py python3-vtk9 xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
