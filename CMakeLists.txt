@@ -15,7 +15,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 deal_ii_initialize_cached_variables()
-project(sarcomere CXX)
+project(sarcomere VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -25,10 +26,26 @@ endif()
 file(GLOB_RECURSE SARCOMERE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM SARCOMERE_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
 
+# The library, installed as libsarcomere_lib and exported as
+# sarcomere::sarcomere (cmake/sarcomereConfig.cmake.in).
 add_library(sarcomere_lib SHARED ${SARCOMERE_SOURCES})
-target_include_directories(sarcomere_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+set_target_properties(sarcomere_lib PROPERTIES EXPORT_NAME sarcomere)
+target_include_directories(sarcomere_lib PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(sarcomere_lib PRIVATE -Wall -Wextra)
 deal_ii_setup_target(sarcomere_lib)
+# deal_ii_setup_target makes deal.II's flags and definitions (of this build
+# type) public; a program that uses the installed library sets its own with
+# deal_ii_setup_target, so they stay inside this build tree. The link to
+# deal.II's library target stays in the exported interface.
+foreach(_property INTERFACE_COMPILE_OPTIONS INTERFACE_COMPILE_DEFINITIONS)
+  get_target_property(_value sarcomere_lib ${_property})
+  if(_value)
+    set_target_properties(sarcomere_lib PROPERTIES
+      ${_property} "$<BUILD_INTERFACE:${_value}>")
+  endif()
+endforeach()
 
 add_executable(sarcomere ${CMAKE_SOURCE_DIR}/source/main.cc)
 target_link_libraries(sarcomere sarcomere_lib)
@@ -42,6 +59,57 @@ add_custom_command(TARGET sarcomere POST_BUILD
           $<TARGET_FILE:sarcomere> ${CMAKE_BINARY_DIR}/parameters.md
   COMMENT "Writing the parameter reference")
 
+# Installation: library, headers, executable and the CMake package, so that
+# another deal.II program can use find_package(sarcomere) (README, "Using the
+# law in your own program"; examples/bcs_at_a_point). The installed
+# executable finds the library relative to itself; libraries found outside
+# the build tree (deal.II in a non-system prefix) stay in the RPATH.
+file(RELATIVE_PATH _lib_from_bin ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(sarcomere PROPERTIES
+  INSTALL_RPATH "$ORIGIN/${_lib_from_bin}" INSTALL_RPATH_USE_LINK_PATH ON)
+set_target_properties(sarcomere_lib PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
+install(TARGETS sarcomere_lib EXPORT sarcomereTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS sarcomere RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/sarcomere
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
+
+set(SARCOMERE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sarcomere)
+install(EXPORT sarcomereTargets NAMESPACE sarcomere::
+        DESTINATION ${SARCOMERE_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+# The deal.II the library was built with: the package asks for the same one.
+set(SARCOMERE_DEAL_II_DIR ${deal.II_DIR})
+set(SARCOMERE_DEAL_II_VERSION ${DEAL_II_PACKAGE_VERSION})
+set(SARCOMERE_BUILD_TYPE ${CMAKE_BUILD_TYPE})
+configure_package_config_file(
+  ${CMAKE_SOURCE_DIR}/cmake/sarcomereConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/sarcomereConfig.cmake
+  INSTALL_DESTINATION ${SARCOMERE_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
+# 0.y: a new minor version may change the interface.
+write_basic_package_version_file(
+  ${CMAKE_BINARY_DIR}/sarcomereConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/sarcomereConfig.cmake
+              ${CMAKE_BINARY_DIR}/sarcomereConfigVersion.cmake
+        DESTINATION ${SARCOMERE_CMAKE_DIR})
+
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(benchmarks)
+
+# The installed package: examples/bcs_at_a_point built against a fresh
+# install and its output compared (tests/install_package.cmake); every
+# installed header compiles on its own (tests/installed_headers.cmake).
+foreach(_test install_package installed_headers)
+  add_test(NAME ${_test}
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                   -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                   -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+                   -P ${CMAKE_SOURCE_DIR}/tests/${_test}.cmake)
+  set_tests_properties(${_test} PROPERTIES TIMEOUT 900)
+endforeach()
