@@ -110,6 +110,10 @@ foreach(_test install_package installed_headers)
                    -DBUILD_DIR=${CMAKE_BINARY_DIR}
                    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
                    -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+                   -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
                    -P ${CMAKE_SOURCE_DIR}/tests/${_test}.cmake)
-  set_tests_properties(${_test} PROPERTIES TIMEOUT 900)
 endforeach()
+# installed_headers compiles 38 translation units, in series (ccache makes a
+# second run fast).
+set_tests_properties(install_package PROPERTIES TIMEOUT 900)
+set_tests_properties(installed_headers PROPERTIES TIMEOUT 3600)

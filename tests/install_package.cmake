@@ -9,7 +9,8 @@
 # 3. runs it and compares its output with
 #    examples/bcs_at_a_point/bcs_at_a_point.output by numdiff.
 # Any failing step fails the test.
-# Arguments: -DSOURCE_DIR= -DBUILD_DIR= -DBUILD_TYPE= -DNUMDIFF=
+# Arguments: -DSOURCE_DIR= -DBUILD_DIR= -DBUILD_TYPE= -DNUMDIFF= and
+# -DLIBDIR= (lib, or lib/<multiarch> for the prefix /usr).
 cmake_minimum_required(VERSION 3.13.4)
 
 function(run)
@@ -37,7 +38,7 @@ function(require_prefix_library binary)
   run(ldd ${binary})
   string(REGEX MATCH "libsarcomere_lib.so => ([^ \t\n]+)" match "${output}")
   get_filename_component(loaded "${CMAKE_MATCH_1}" REALPATH)
-  get_filename_component(expected ${prefix}/lib/libsarcomere_lib.so REALPATH)
+  get_filename_component(expected ${prefix}/${LIBDIR}/libsarcomere_lib.so REALPATH)
   if(NOT match OR NOT loaded STREQUAL expected)
     message(FATAL_ERROR "${binary} does not load ${expected}:\n${output}")
   endif()
@@ -51,9 +52,9 @@ set(example ${SOURCE_DIR}/examples/bcs_at_a_point)
 file(REMOVE_RECURSE ${prefix} ${example_build})
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(file bin/sarcomere include/sarcomere/active_laws/bcs_law.h
-             lib/cmake/sarcomere/sarcomereConfig.cmake
-             lib/cmake/sarcomere/sarcomereConfigVersion.cmake
-             lib/cmake/sarcomere/sarcomereTargets.cmake)
+             ${LIBDIR}/cmake/sarcomere/sarcomereConfig.cmake
+             ${LIBDIR}/cmake/sarcomere/sarcomereConfigVersion.cmake
+             ${LIBDIR}/cmake/sarcomere/sarcomereTargets.cmake)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "not installed: ${prefix}/${file}")
   endif()
@@ -64,7 +65,8 @@ require_prefix_library(${prefix}/bin/sarcomere)
 run(${prefix}/bin/sarcomere --print-parameters)
 require_contains("${output}" "set Passive law" "bin/sarcomere --print-parameters")
 require_contains("${output}" "subsection BCS" "bin/sarcomere --print-parameters")
-message(STATUS "installed into ${prefix}; bin/sarcomere loads lib/libsarcomere_lib.so")
+message(STATUS "installed into ${prefix}; bin/sarcomere loads "
+               "${LIBDIR}/libsarcomere_lib.so")
 
 # 2. Configure and build the example against the prefix only.
 run(${CMAKE_COMMAND} -S ${example} -B ${example_build}
@@ -73,7 +75,7 @@ run(${CMAKE_COMMAND} -S ${example} -B ${example_build}
 run(${CMAKE_COMMAND} --build ${example_build})
 file(STRINGS ${example_build}/CMakeCache.txt package_dir
      REGEX "^sarcomere_DIR:")
-require_contains("${package_dir}" "=${prefix}/lib/cmake/sarcomere"
+require_contains("${package_dir}" "=${prefix}/${LIBDIR}/cmake/sarcomere"
                  "the package found")
 # The headers come from the prefix (an imported target's include directory
 # is a system one), never from the source tree.
@@ -87,7 +89,7 @@ if(NOT position EQUAL -1)
 endif()
 require_prefix_library(${example_build}/bcs_at_a_point)
 message(STATUS "example compiled with -isystem ${prefix}/include, "
-               "loads ${prefix}/lib/libsarcomere_lib.so")
+               "loads ${prefix}/${LIBDIR}/libsarcomere_lib.so")
 
 # 3. Run it and compare with the expected output.
 run(${example_build}/bcs_at_a_point)
