@@ -53,6 +53,8 @@ deal_ii_setup_target(installed_headers)
 run(${CMAKE_COMMAND} -S ${project} -B ${project}/build
     -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_PREFIX_PATH=${prefix}
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
-run(${CMAKE_COMMAND} --build ${project}/build)
+# One compiler per core: the translation units are independent.
+cmake_host_system_information(RESULT n_cores QUERY NUMBER_OF_LOGICAL_CORES)
+run(${CMAKE_COMMAND} --build ${project}/build --parallel ${n_cores})
 list(LENGTH headers n_headers)
 message(STATUS "${n_headers} installed headers compile on their own")
