@@ -1,0 +1,72 @@
+// Meshes and fields as cardiac tools write them (doc/inputs.md): VTK's XML
+// unstructured grid (.vtu: ascii, inline base64 or appended raw/base64
+// data, optionally zlib-compressed) and XDMF (.xdmf, .xmf) with its heavy
+// data in HDF5 or inline XML. A file gives its points, its cells and named
+// point-data and cell-data arrays of any number of components.
+#ifndef sarcomere_io_field_file_h
+#define sarcomere_io_field_file_h
+
+#include <deal.II/base/point.h>
+
+#include <string>
+#include <vector>
+
+namespace sarcomere
+{
+  using namespace dealii;
+
+  // A named array: `n_components` numbers per point or per cell,
+  // values[n_components * i + c].
+  struct FieldArray
+  {
+    std::string         name;
+    unsigned int        n_components = 1;
+    std::vector<double> values;
+  };
+
+  struct FieldFile
+  {
+    std::string           file_name;
+    std::vector<Point<3>> points;
+    // VTK cell types (10 tetrahedron, 12 hexahedron, 5 triangle, 9
+    // quadrilateral, ...) and their point indices in VTK's vertex order.
+    std::vector<unsigned int>              cell_types;
+    std::vector<std::vector<unsigned int>> cells;
+    std::vector<FieldArray>                point_data; // one tuple per point
+    std::vector<FieldArray>                cell_data;  // one tuple per cell
+
+    // The array `name` of point_data or cell_data, nullptr if there is none.
+    const FieldArray *
+    point_array(const std::string &name) const;
+    const FieldArray *
+    cell_array(const std::string &name) const;
+
+    // "point data: fibres (3), Td (1); cell data: material_id (1)".
+    std::string
+    array_names() const;
+  };
+
+  // The number of corner vertices of a volume cell of VTK type `type`
+  // (tetrahedra and hexahedra, linear or quadratic: their corners come
+  // first), 0 for any other cell.
+  unsigned int
+  volume_cell_corners(const unsigned int type);
+
+  // Whether `file` names a .vtu or an .xdmf/.xmf file (by its extension).
+  bool
+  is_field_file(const std::string &file);
+
+  // Reads a .vtu or .xdmf/.xmf file. Every error names the file and says
+  // what is wrong: unreadable, not VTU or XDMF, truncated or malformed data,
+  // an unsupported encoding, a missing HDF5 file or dataset.
+  FieldFile
+  read_field_file(const std::string &file);
+
+  FieldFile
+  read_vtu(const std::string &file);
+
+  FieldFile
+  read_xdmf(const std::string &file);
+} // namespace sarcomere
+
+#endif

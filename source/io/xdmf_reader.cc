@@ -1,0 +1,357 @@
+// XDMF (.xdmf, .xmf) as dolfinx, cardiac-geometries and deal.II write it:
+// a Grid with a Topology of volume cells and an XYZ Geometry, Attributes
+// with Center = Node or Cell, DataItems with Format = HDF
+// ("file.h5:/dataset", relative to the XDMF file) or XML (inline numbers).
+// Attributes of grids without a Topology of their own (functions that
+// xi:include the mesh, time series) count as the mesh's; grids of facet
+// tags (a Topology of faces) are skipped.
+#include <deal.II/base/exceptions.h>
+
+#include <sarcomere/io/field_file.h>
+
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include <hdf5.h>
+
+namespace sarcomere
+{
+  namespace
+  {
+    using boost::property_tree::ptree;
+
+    // XDMF topology types of volume cells: their VTK type and nodes.
+    const std::map<std::string, std::pair<unsigned int, unsigned int>>
+      volume_topologies = {{"Tetrahedron", {10, 4}},
+                           {"Tetrahedron_10", {24, 10}},
+                           {"Hexahedron", {12, 8}},
+                           {"Hexahedron_20", {25, 20}},
+                           {"Hexahedron_27", {29, 27}}};
+
+    class XdmfReader
+    {
+    public:
+      explicit XdmfReader(const std::string &file)
+        : file(file)
+        , directory(std::filesystem::path(file).parent_path())
+      {}
+
+      FieldFile
+      read();
+
+    private:
+      [[noreturn]] void
+      fail(const std::string &what) const
+      {
+        AssertThrow(false,
+                    ExcMessage("Cannot read the XDMF file " + file + ": " +
+                               what + "."));
+        std::abort();
+      }
+
+      static std::string
+      attribute(const ptree &node, const std::string &name)
+      {
+        return node.get<std::string>("<xmlattr>." + name, "");
+      }
+
+      // The numbers of the DataItem of `node` and its Dimensions.
+      std::vector<double>
+      data_item(const ptree               &node,
+                const std::string         &what,
+                std::vector<std::size_t> &dimensions) const;
+
+      std::vector<double>
+      read_hdf5(const std::string         &location,
+                const std::string         &what,
+                std::vector<std::size_t> &dimensions) const;
+
+      const std::string           file;
+      const std::filesystem::path directory;
+    };
+
+    std::vector<double>
+    XdmfReader::read_hdf5(const std::string         &location,
+                          const std::string         &what,
+                          std::vector<std::size_t> &dimensions) const
+    {
+      const auto colon = location.rfind(':');
+      if (colon == std::string::npos || colon == 0)
+        fail(what + ": the HDF DataItem '" + location +
+             "' is not of the form file.h5:/dataset");
+      std::filesystem::path h5 = location.substr(0, colon);
+      if (h5.is_relative())
+        h5 = directory / h5;
+      const std::string dataset = location.substr(colon + 1);
+      std::error_code   code;
+      if (!std::filesystem::is_regular_file(h5, code))
+        fail(what + ": the HDF5 file " + h5.string() + " does not exist");
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors are ours to say
+      const hid_t h5_file =
+        H5Fopen(h5.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      if (h5_file < 0)
+        fail(what + ": " + h5.string() + " is not a readable HDF5 file");
+      std::vector<double> values;
+      std::string         problem;
+      const hid_t         data =
+        H5Lexists(h5_file, dataset.c_str(), H5P_DEFAULT) > 0 ?
+                  H5Dopen2(h5_file, dataset.c_str(), H5P_DEFAULT) :
+                  -1;
+      if (data < 0)
+        problem = "the HDF5 file " + h5.string() + " has no dataset " + dataset;
+      else
+        {
+          const hid_t space = H5Dget_space(data);
+          const int   rank  = H5Sget_simple_extent_ndims(space);
+          std::vector<hsize_t> dims(std::max(rank, 0));
+          H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+          std::size_t n = 1;
+          for (const hsize_t d : dims)
+            n *= d;
+          if (rank < 0 || n > (std::size_t(1) << 34))
+            problem = "the dataset " + dataset + " of " + h5.string() +
+                      " has an unreadable size";
+          else
+            {
+              values.resize(n);
+              if (n > 0 && H5Dread(data,
+                                   H5T_NATIVE_DOUBLE,
+                                   H5S_ALL,
+                                   H5S_ALL,
+                                   H5P_DEFAULT,
+                                   values.data()) < 0)
+                problem = "the dataset " + dataset + " of " + h5.string() +
+                          " cannot be read as numbers";
+              dimensions.assign(dims.begin(), dims.end());
+            }
+          H5Sclose(space);
+          H5Dclose(data);
+        }
+      H5Fclose(h5_file);
+      if (!problem.empty())
+        fail(what + ": " + problem);
+      return values;
+    }
+
+    std::vector<double>
+    XdmfReader::data_item(const ptree               &node,
+                          const std::string         &what,
+                          std::vector<std::size_t> &dimensions) const
+    {
+      const auto item = node.get_child_optional("DataItem");
+      if (!item)
+        fail(what + " has no DataItem");
+      const std::string item_type = attribute(*item, "ItemType");
+      if (!item_type.empty() && item_type != "Uniform")
+        fail(what + ": DataItem ItemType = '" + item_type +
+             "' is not supported (Uniform only)");
+      if (!attribute(*item, "Reference").empty())
+        fail(what + ": DataItem references are not supported");
+      std::vector<std::size_t> declared;
+      {
+        std::istringstream words(attribute(*item, "Dimensions"));
+        std::string        word;
+        while (words >> word)
+          {
+            char *end = nullptr;
+            declared.push_back(std::strtoull(word.c_str(), &end, 10));
+            if (*end != '\0' || word[0] == '-')
+              fail(what + ": the DataItem Dimensions '" +
+                   attribute(*item, "Dimensions") + "' are not counts");
+          }
+      }
+      if (declared.empty())
+        fail(what + ": the DataItem has no Dimensions");
+      std::size_t n = 1;
+      for (const std::size_t d : declared)
+        n *= d;
+
+      std::string format = attribute(*item, "Format");
+      if (format.empty())
+        format = "XML";
+      std::vector<double> values;
+      const std::string   content = [&] {
+        std::string text = item->data();
+        const auto  b    = text.find_first_not_of(" \t\r\n");
+        const auto  e    = text.find_last_not_of(" \t\r\n");
+        return b == std::string::npos ? std::string() :
+                                          text.substr(b, e - b + 1);
+      }();
+      if (format == "XML")
+        {
+          std::istringstream words(content);
+          std::string        word;
+          while (words >> word)
+            {
+              char        *end   = nullptr;
+              const double value = std::strtod(word.c_str(), &end);
+              if (*end != '\0')
+                fail(what + ": '" + word + "' in the XML DataItem is not a "
+                     "number");
+              values.push_back(value);
+            }
+        }
+      else if (format == "HDF")
+        {
+          std::vector<std::size_t> stored;
+          values = read_hdf5(content, what, stored);
+        }
+      else
+        fail(what + ": DataItem Format = '" + format +
+             "' is not supported (HDF or XML)");
+      if (values.size() != n)
+        fail(what + ": the DataItem holds " + std::to_string(values.size()) +
+             " numbers, but its Dimensions '" + attribute(*item, "Dimensions") +
+             "' need " + std::to_string(n) + " (truncated data?)");
+      dimensions = declared;
+      return values;
+    }
+
+    FieldFile
+    XdmfReader::read()
+    {
+      ptree tree;
+      try
+        {
+          std::ifstream in(file);
+          if (!in.good())
+            fail("it cannot be opened");
+          boost::property_tree::read_xml(in, tree);
+        }
+      catch (const boost::property_tree::xml_parser_error &exc)
+        {
+          fail("it is not valid XML (" + exc.message() + " at line " +
+               std::to_string(exc.line()) + ")");
+        }
+      const auto domain = tree.get_child_optional("Xdmf.Domain");
+      if (!domain)
+        fail("it is not an XDMF file (it has no Xdmf/Domain element)");
+
+      // The grids, collections flattened, in the order of the file.
+      std::vector<const ptree *>               grids;
+      const std::function<void(const ptree &)> collect = [&](const ptree &n) {
+        for (const auto &[name, child] : n)
+          if (name == "Grid")
+            {
+              if (attribute(child, "GridType") == "Collection")
+                collect(child);
+              else
+                grids.push_back(&child);
+            }
+      };
+      collect(*domain);
+
+      const auto topology_type = [](const ptree &topology) {
+        std::string type = attribute(topology, "TopologyType");
+        return type.empty() ? attribute(topology, "Type") : type;
+      };
+      const ptree *mesh = nullptr;
+      for (const ptree *grid : grids)
+        if (const auto topology = grid->get_child_optional("Topology"))
+          if (volume_topologies.count(topology_type(*topology)) > 0 &&
+              grid->get_child_optional("Geometry"))
+            {
+              mesh = grid;
+              break;
+            }
+      if (mesh == nullptr)
+        fail("it has no Grid with a Topology of tetrahedra or hexahedra and "
+             "a Geometry");
+
+      FieldFile                result;
+      std::vector<std::size_t> dims;
+      {
+        const ptree &geometry = mesh->get_child("Geometry");
+        std::string  type     = attribute(geometry, "GeometryType");
+        if (type.empty())
+          type = attribute(geometry, "Type");
+        if (!type.empty() && type != "XYZ")
+          fail("the GeometryType '" + type + "' is not supported (XYZ)");
+        const auto xyz = data_item(geometry, "the Geometry", dims);
+        if (dims.size() != 2 || dims[1] != 3)
+          fail("the Geometry's DataItem is not of Dimensions 'N 3'");
+        result.points.resize(dims[0]);
+        for (std::size_t i = 0; i < dims[0]; ++i)
+          for (unsigned int d = 0; d < 3; ++d)
+            result.points[i][d] = xyz[3 * i + d];
+      }
+      {
+        const ptree &topology       = mesh->get_child("Topology");
+        const auto [vtk_type, nodes] =
+          volume_topologies.at(topology_type(topology));
+        const auto connectivity = data_item(topology, "the Topology", dims);
+        if (dims.back() != nodes || connectivity.size() % nodes != 0)
+          fail("the Topology's DataItem does not have " +
+               std::to_string(nodes) + " nodes per cell");
+        for (std::size_t c = 0; c < connectivity.size() / nodes; ++c)
+          {
+            std::vector<unsigned int> cell(nodes);
+            for (unsigned int v = 0; v < nodes; ++v)
+              {
+                const double p = connectivity[nodes * c + v];
+                if (!(p >= 0 && p < result.points.size()))
+                  fail("cell " + std::to_string(c) +
+                       " of the Topology refers to a point that does not "
+                       "exist");
+                cell[v] = static_cast<unsigned int>(p);
+              }
+            result.cells.push_back(cell);
+            result.cell_types.push_back(vtk_type);
+          }
+      }
+
+      for (const ptree *grid : grids)
+        {
+          const auto topology = grid->get_child_optional("Topology");
+          if (grid != mesh && topology &&
+              volume_topologies.count(topology_type(*topology)) == 0)
+            continue; // facet tags
+          for (const auto &[name, child] : *grid)
+            if (name == "Attribute")
+              {
+                FieldArray array;
+                array.name               = attribute(child, "Name");
+                std::string       center = attribute(child, "Center");
+                const std::string what   = "the Attribute '" + array.name + "'";
+                if (center.empty())
+                  center = "Node";
+                if (center != "Node" && center != "Cell")
+                  continue;
+                auto &arrays =
+                  center == "Node" ? result.point_data : result.cell_data;
+                if ((center == "Node" ? result.point_array(array.name) :
+                                        result.cell_array(array.name)) !=
+                    nullptr)
+                  continue; // later times of a time series
+                array.values = data_item(child, what, dims);
+                const std::size_t n =
+                  center == "Node" ? result.points.size() : result.cells.size();
+                if (dims[0] != n)
+                  fail(what + " (Center = " + center + ") has " +
+                       std::to_string(dims[0]) + " tuples, but the mesh has " +
+                       std::to_string(n) +
+                       (center == "Node" ? " points" : " cells"));
+                array.n_components = array.values.size() / std::max<std::size_t>(n, 1);
+                if (n == 0)
+                  array.n_components = 1;
+                arrays.push_back(std::move(array));
+              }
+        }
+      return result;
+    }
+  } // namespace
+
+  FieldFile
+  read_xdmf(const std::string &file)
+  {
+    return XdmfReader(file).read();
+  }
+} // namespace sarcomere
