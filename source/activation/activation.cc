@@ -3,6 +3,7 @@
 #include <deal.II/base/function_parser.h>
 
 #include <sarcomere/activation/activation.h>
+#include <sarcomere/io/mesh_field.h>
 #include <sarcomere/utilities/input.h>
 
 #include <fstream>
@@ -40,10 +41,17 @@ namespace sarcomere
       prm.declare_entry("Depolarization time file",
                         "",
                         Patterns::Anything(),
-                        "Td per mesh vertex from this text file (one number "
-                        "per vertex in vertex order, relative to the scene's "
-                        "folder), for Depolarization time source = file "
-                        "(or expression, see there).");
+                        "Td per mesh vertex from this file, relative to the "
+                        "scene's folder: a text file with one number per "
+                        "vertex in vertex order, or a .vtu or .xdmf file with "
+                        "the point data Depolarization time array name "
+                        "(doc/inputs.md); for Depolarization time source = "
+                        "file (or expression, see there).");
+      prm.declare_entry("Depolarization time array name",
+                        "depolarization_time",
+                        Patterns::Anything(),
+                        "The point-data array of a .vtu or .xdmf "
+                        "Depolarization time file that holds Td [s].");
       prm.declare_entry("Action potential duration",
                         "0.3",
                         Patterns::Anything(),
@@ -51,8 +59,13 @@ namespace sarcomere
       prm.declare_entry("Action potential duration file",
                         "",
                         Patterns::Anything(),
-                        "If not empty, APD per mesh vertex from this text "
-                        "file, as for the depolarization time.");
+                        "If not empty, APD per mesh vertex from this text, "
+                        ".vtu or .xdmf file, as for the depolarization time.");
+      prm.declare_entry("Action potential duration array name",
+                        "action_potential_duration",
+                        Patterns::Anything(),
+                        "The point-data array of a .vtu or .xdmf Action "
+                        "potential duration file that holds APD [s].");
       prm.declare_entry("Heart period",
                         "0.85",
                         Patterns::Double(0, Patterns::Double::max_double_value),
@@ -82,8 +95,11 @@ namespace sarcomere
     };
     depolarization_time_file       = file("Depolarization time file");
     action_potential_duration_file = file("Action potential duration file");
-    heart_period                   = prm.get_double("Heart period");
-    cell_centre                    = prm.get("Interpolation") == "cell centre";
+    depolarization_time_array      = prm.get("Depolarization time array name");
+    action_potential_duration_array =
+      prm.get("Action potential duration array name");
+    heart_period = prm.get_double("Heart period");
+    cell_centre  = prm.get("Interpolation") == "cell centre";
     depolarization_source =
       depolarization_source_choice(prm.get("Depolarization time source"),
                                    "Activation/Depolarization time source");
@@ -112,10 +128,20 @@ namespace sarcomere
   vertex_field(const Triangulation<3> &triangulation,
                const std::string      &expression,
                const std::string      &file,
+               const std::string      &array,
                const unsigned int      values_per_vertex,
                const std::string      &entry)
   {
     const unsigned int n_vertices = triangulation.n_vertices();
+    if (is_field_file(file))
+      return read_mesh_field(file,
+                             entry + " file",
+                             array,
+                             entry + " array name",
+                             values_per_vertex,
+                             triangulation,
+                             /*cell_data_allowed=*/false)
+        .values;
     if (!file.empty())
       {
         std::vector<double> values = read_numbers(file, entry + " file");
@@ -148,10 +174,26 @@ namespace sarcomere
     const std::string entry = "Activation/Depolarization time";
     if (parameters.depolarization_source == DepolarizationSource::expression)
       return vertex_field(
-        triangulation, parameters.depolarization_time, "", 1, entry);
+        triangulation, parameters.depolarization_time, "", "", 1, entry);
     if (parameters.depolarization_source == DepolarizationSource::file)
-      return vertex_field(
-        triangulation, "", parameters.depolarization_time_file, 1, entry);
+      return vertex_field(triangulation,
+                          "",
+                          parameters.depolarization_time_file,
+                          parameters.depolarization_time_array,
+                          1,
+                          entry);
     return eikonal_depolarization_times(triangulation, parameters.eikonal);
+  }
+
+  std::vector<double>
+  action_potential_durations(const Triangulation<3>     &triangulation,
+                             const ActivationParameters &parameters)
+  {
+    return vertex_field(triangulation,
+                        parameters.action_potential_duration,
+                        parameters.action_potential_duration_file,
+                        parameters.action_potential_duration_array,
+                        1,
+                        "Activation/Action potential duration");
   }
 } // namespace sarcomere

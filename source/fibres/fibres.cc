@@ -2,12 +2,14 @@
 
 #include <sarcomere/activation/activation.h>
 #include <sarcomere/fibres/fibres.h>
+#include <sarcomere/io/mesh_field.h>
 #include <sarcomere/utilities/input.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <tuple>
 
 namespace sarcomere
 {
@@ -43,15 +45,24 @@ namespace sarcomere
       prm.declare_entry("File name",
                         "",
                         Patterns::Anything(),
-                        "For Source = file: a text file with three numbers "
-                        "per vertex or per cell, in mesh order, relative to "
-                        "the scene's folder.");
+                        "For Source = file, relative to the scene's folder: "
+                        "a text file with three numbers per vertex or per "
+                        "cell in mesh order (File data), or a .vtu or .xdmf "
+                        "file whose point or cell data Array name holds the "
+                        "fibres (doc/inputs.md).");
+      prm.declare_entry("Array name",
+                        "fibres",
+                        Patterns::Anything(),
+                        "The point-data or cell-data array of a .vtu or "
+                        ".xdmf File name that holds the fibres (3 "
+                        "components).");
       prm.declare_entry("File data",
                         "per vertex",
                         Patterns::Selection("per vertex|per cell"),
-                        "What the fibre file and the sheet file hold: vectors "
+                        "What the fibre and sheet text files hold: vectors "
                         "per mesh vertex (interpolated to the quadrature "
-                        "points, then normalised) or per cell.");
+                        "points, then normalised) or per cell. A .vtu or "
+                        ".xdmf file says it itself: point or cell data.");
       prm.declare_entry(
         "Sheet source",
         "automatic",
@@ -67,7 +78,15 @@ namespace sarcomere
                         Patterns::Anything(),
                         "For Sheet source = file: a text file with three "
                         "numbers per vertex or per cell (as File data says), "
-                        "in mesh order, relative to the scene's folder.");
+                        "in mesh order, or a .vtu or .xdmf file with the "
+                        "array Sheet array name, relative to the scene's "
+                        "folder.");
+      prm.declare_entry("Sheet array name",
+                        "sheets",
+                        Patterns::Anything(),
+                        "The point-data or cell-data array of a .vtu or "
+                        ".xdmf Sheet file name that holds the sheets (3 "
+                        "components).");
     }
     prm.leave_subsection();
   }
@@ -88,6 +107,8 @@ namespace sarcomere
     helix_endo   = prm.get_double("Helix angle endocardium");
     helix_epi    = prm.get_double("Helix angle epicardium");
     per_cell     = prm.get("File data") == "per cell";
+    array        = prm.get("Array name");
+    sheet_array  = prm.get("Sheet array name");
     sheet_source = prm.get("Sheet source");
     sheet_file   = prm.get("Sheet file name");
     AssertThrow(sheet_source != "file" || !sheet_file.empty(),
@@ -100,6 +121,9 @@ namespace sarcomere
 
   namespace
   {
+    // Vectors per cell (true) or per vertex (false).
+    using VectorData = std::pair<bool, std::vector<Tensor<1, 3>>>;
+
     // The largest absolute component of `f`.
     double
     max_component(const Tensor<1, 3> &f)
@@ -108,18 +132,36 @@ namespace sarcomere
     }
 
     // The vectors of `file` (named `entry` in messages), three numbers per
-    // vertex or per cell of `triangulation`. A per-cell vector of zero
-    // length is an error naming the cell; `noun` ("fibres", "sheets") says
-    // what they are.
-    std::vector<Tensor<1, 3>>
+    // vertex or per cell of `triangulation`: a text file in the layout
+    // `per_cell` says, or the array `array` (named `array_entry`) of a .vtu
+    // or .xdmf file, point or cell data. A per-cell vector of zero length is
+    // an error naming the cell; `noun` ("fibres", "sheets") says what they
+    // are.
+    VectorData
     read_vectors(const std::string      &file,
-                 const bool              per_cell,
+                 const bool              text_per_cell,
+                 const std::string      &array,
+                 const std::string      &array_entry,
                  const Triangulation<3> &triangulation,
                  const std::string      &entry,
                  const std::string      &noun)
     {
-      const std::vector<double> values = read_numbers(file, entry);
-      const unsigned int        n =
+      VectorData          result;
+      std::vector<double> values;
+      if (is_field_file(file))
+        {
+          MeshField field = read_mesh_field(
+            file, entry, array, array_entry, 3, triangulation, true);
+          result.first = field.per_cell;
+          values       = std::move(field.values);
+        }
+      else
+        {
+          result.first = text_per_cell;
+          values       = read_numbers(file, entry);
+        }
+      const bool         per_cell = result.first;
+      const unsigned int n =
         per_cell ? triangulation.n_active_cells() : triangulation.n_vertices();
       AssertThrow(values.size() == 3 * n,
                   ExcMessage(entry + " " + file + " holds " +
@@ -128,20 +170,24 @@ namespace sarcomere
                              (per_cell ? "cell" : "vertex") + ", " +
                              std::to_string(n) +
                              (per_cell ? " cells" : " vertices") + ")."));
-      // read_numbers() refuses numbers that are not finite.
-      std::vector<Tensor<1, 3>> data(n);
+      // read_numbers() and read_mesh_field() refuse values that are not
+      // finite.
+      std::vector<Tensor<1, 3>> &data = result.second;
+      data.resize(n);
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int d = 0; d < 3; ++d)
           data[i][d] = values[3 * i + d];
       if (per_cell)
         for (unsigned int i = 0; i < n; ++i)
           AssertThrow(data[i].norm_square() > 0,
-                      ExcMessage("The " + noun + " of " + file + " (" + entry +
-                                 ") have zero length in cell " +
-                                 std::to_string(i) + " (numbers " +
-                                 std::to_string(3 * i + 1) + " to " +
-                                 std::to_string(3 * i + 3) + " of the file)."));
-      return data;
+                      ExcMessage(
+                        "The " + noun + " of " + file + " (" + entry +
+                        ") have zero length in cell " + std::to_string(i) +
+                        (is_field_file(file) ?
+                           " (active cells counted from 0)." :
+                           " (numbers " + std::to_string(3 * i + 1) + " to " +
+                             std::to_string(3 * i + 3) + " of the file).")));
+      return result;
     }
 
     // Per-vertex vectors are interpolated after division by the largest
@@ -226,11 +272,13 @@ namespace sarcomere
                      "Fibres/Direction");
         return;
       }
-    data = read_vectors(parameters.file,
-                        parameters.per_cell,
-                        triangulation,
-                        "Fibres/File name",
-                        "fibres");
+    std::tie(per_cell, data) = read_vectors(parameters.file,
+                                            parameters.per_cell,
+                                            parameters.array,
+                                            "Fibres/Array name",
+                                            triangulation,
+                                            "Fibres/File name",
+                                            "fibres");
   }
 
   void
@@ -241,9 +289,8 @@ namespace sarcomere
   {
     const unsigned int n_q = linear_values.n_quadrature_points;
     fibres.resize(n_q);
-    const bool interpolated =
-      parameters.source == "file" && !parameters.per_cell;
-    const double scale = interpolated ? vertex_scale(cell, data) : 1.;
+    const bool   interpolated = parameters.source == "file" && !per_cell;
+    const double scale        = interpolated ? vertex_scale(cell, data) : 1.;
     for (unsigned int q = 0; q < n_q; ++q)
       {
         Tensor<1, 3> f;
@@ -255,7 +302,7 @@ namespace sarcomere
         else if (expression)
           for (unsigned int d = 0; d < 3; ++d)
             f[d] = expression->value(linear_values.quadrature_point(q), d);
-        else if (parameters.per_cell)
+        else if (per_cell)
           f = data[cell->active_cell_index()];
         else
           f = interpolate(cell, linear_values, q, data, scale);
@@ -279,11 +326,13 @@ namespace sarcomere
     , ellipsoid(ellipsoid)
   {
     if (parameters.sheet_source == "file")
-      data = read_vectors(parameters.sheet_file,
-                          parameters.per_cell,
-                          triangulation,
-                          "Fibres/Sheet file name",
-                          "sheets");
+      std::tie(per_cell, data) = read_vectors(parameters.sheet_file,
+                                              parameters.per_cell,
+                                              parameters.sheet_array,
+                                              "Fibres/Sheet array name",
+                                              triangulation,
+                                              "Fibres/Sheet file name",
+                                              "sheets");
   }
 
   void
@@ -317,7 +366,7 @@ namespace sarcomere
       }
 
     const bool   from_file    = parameters.sheet_source == "file";
-    const bool   interpolated = from_file && !parameters.per_cell;
+    const bool   interpolated = from_file && !per_cell;
     const double scale        = interpolated ? vertex_scale(cell, data) : 1.;
     for (unsigned int q = 0; q < n_q; ++q)
       {
@@ -328,14 +377,14 @@ namespace sarcomere
                          parameters.sheet_file + " (Fibres/Sheet file name)" :
                          "Fibres/Sheet source = " + parameters.sheet_source) +
                  " at the point (" + point_text(x) + ")" +
-                 (from_file && parameters.per_cell ?
+                 (from_file && per_cell ?
                          " of cell " + std::to_string(cell->active_cell_index()) :
                          std::string());
         };
         Tensor<1, 3> s;
         if (!from_file)
           s = ellipsoid.transmural_direction(x);
-        else if (parameters.per_cell)
+        else if (per_cell)
           s = data[cell->active_cell_index()];
         else
           s = interpolate(cell, linear_values, q, data, scale);

@@ -29,11 +29,7 @@ namespace sarcomere
     if (law.uses_activation())
       {
         Td  = depolarization_times(triangulation, a);
-        APD = vertex_field(triangulation,
-                           a.action_potential_duration,
-                           a.action_potential_duration_file,
-                           1,
-                           "Activation/Action potential duration");
+        APD = action_potential_durations(triangulation, a);
       }
 
     n_points_per_cell = quadrature.size();

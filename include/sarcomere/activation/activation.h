@@ -1,5 +1,5 @@
 // Electrical activation: nodal depolarisation times Td (from an expression
-// of x, a file with one value per mesh vertex, or the arrival of a front
+// of x, a text, .vtu or .xdmf file of vertex values, or the arrival of a front
 // from a stimulus) and action-potential durations APD (expression or file),
 // and the heart period (doc/equations.md, section 6).
 #ifndef sarcomere_activation_activation_h
@@ -31,9 +31,11 @@ namespace sarcomere
       DepolarizationSource::expression;
     std::string       depolarization_time;       // Td(x, y, z) expression
     std::string       depolarization_time_file;  // or a file, absolute
+    std::string       depolarization_time_array; // its array (.vtu, .xdmf)
     EikonalParameters eikonal;                   // or the arrival of a front
     std::string       action_potential_duration; // APD(x, y, z) expression
-    std::string       action_potential_duration_file; // or a file, absolute
+    std::string       action_potential_duration_file;  // or a file, absolute
+    std::string       action_potential_duration_array; // its array
     double            heart_period;
     bool              cell_centre; // SOFA's tetrahedron-centre average
 
@@ -44,15 +46,18 @@ namespace sarcomere
   };
 
   // Values at the vertices of `triangulation`: the expression evaluated at
-  // each vertex, or, if `file` is not empty, the numbers of that text file
-  // (whitespace separated, '#' starts a comment) in vertex order. A file
-  // whose length differs from the number of vertices, or an expression that
-  // is not finite at a vertex, is an error naming `entry` (and the file or
-  // the vertex).
+  // each vertex, or, if `file` is not empty, the point data `array` of a
+  // .vtu or .xdmf file matched to the vertices by coordinates
+  // (read_mesh_field()), or the numbers of a text file (whitespace
+  // separated, '#' starts a comment) in vertex order. A file whose length
+  // differs from the number of vertices, or an expression that is not
+  // finite at a vertex, is an error naming `entry` (and the file or the
+  // vertex).
   std::vector<double>
   vertex_field(const Triangulation<3> &triangulation,
                const std::string      &expression,
                const std::string      &file,
+               const std::string      &array,
                const unsigned int      values_per_vertex,
                const std::string      &entry);
 
@@ -62,6 +67,12 @@ namespace sarcomere
   std::vector<double>
   depolarization_times(const Triangulation<3>     &triangulation,
                        const ActivationParameters &parameters);
+
+  // APD at the vertices of `triangulation`: vertex_field() of the
+  // expression or the file the parameters name.
+  std::vector<double>
+  action_potential_durations(const Triangulation<3>     &triangulation,
+                             const ActivationParameters &parameters);
 
 } // namespace sarcomere
 

@@ -1,5 +1,6 @@
 // Fibre direction f0 in the reference configuration: an expression of x,
-// per-vertex or per-cell vectors from a file, or the ellipsoid helix rule;
+// per-vertex or per-cell vectors from a file (text, .vtu or .xdmf:
+// doc/inputs.md), or the ellipsoid helix rule;
 // normalised on input. The sheet direction s0 of the material frame: the
 // coordinate axis least aligned with f0, the transmural direction of the
 // ellipsoid, or vectors from a file; orthogonalised against f0.
@@ -28,11 +29,13 @@ namespace sarcomere
     std::string source;    // expression | file | ellipsoid helix
     std::string direction; // three expressions of x, y, z separated by ';'
     std::string file;      // vectors from this file, absolute
-    bool        per_cell; // the files hold one vector per cell, else per vertex
-    double      helix_endo;   // helix angle at the endocardium [degrees]
-    double      helix_epi;    // helix angle at the epicardium [degrees]
+    std::string array;     // the array of a .vtu/.xdmf file
+    bool   per_cell;   // text files hold one vector per cell, else per vertex
+    double helix_endo; // helix angle at the endocardium [degrees]
+    double helix_epi;  // helix angle at the epicardium [degrees]
     std::string sheet_source; // automatic | ellipsoid transmural | file
     std::string sheet_file;   // sheet vectors from this file, absolute
+    std::string sheet_array;  // the array of a .vtu/.xdmf sheet file
 
     static void
     declare_parameters(ParameterHandler &prm);
@@ -65,6 +68,7 @@ namespace sarcomere
     const FibreParameters              parameters;
     const TruncatedEllipsoid           ellipsoid;
     std::unique_ptr<FunctionParser<3>> expression;
+    bool                               per_cell = false; // data per cell
     std::vector<Tensor<1, 3>>          data; // per vertex or per cell
   };
 
@@ -98,7 +102,8 @@ namespace sarcomere
   private:
     const FibreParameters     parameters;
     const TruncatedEllipsoid  ellipsoid;
-    std::vector<Tensor<1, 3>> data; // per vertex or per cell
+    bool                      per_cell = false; // data per cell
+    std::vector<Tensor<1, 3>> data;             // per vertex or per cell
   };
 } // namespace sarcomere
 
