@@ -3,6 +3,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
 
+#include <sarcomere/io/mesh_export.h>
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/solid.h>
 
@@ -25,7 +26,9 @@ namespace
     "  --resume            continue from the newest checkpoint in\n"
     "                      Output/Directory (Output/Checkpoint interval)\n"
     "  --print-parameters  print every entry with its default, pattern and\n"
-    "                      documentation\n";
+    "                      documentation\n"
+    "  --write-mesh F.vtu  write the scene's mesh, fibres, sheets, Td and\n"
+    "                      APD to F.vtu and exit (doc/inputs.md)\n";
 }
 
 int
@@ -33,8 +36,9 @@ main(int argc, char **argv)
 {
   using namespace sarcomere;
   // The command line and the scene first: input errors need no MPI.
-  Scene scene;
-  bool  resume = false;
+  Scene       scene;
+  bool        resume = false;
+  std::string mesh_file; // --write-mesh
   try
     {
       std::string              scene_file;
@@ -64,6 +68,12 @@ main(int argc, char **argv)
             }
           else if (arg == "--resume")
             resume = true;
+          else if (arg == "--write-mesh")
+            {
+              if (i + 1 >= argc)
+                throw std::runtime_error("--write-mesh needs a file name.");
+              mesh_file = argv[++i];
+            }
           else if (arg.rfind("--set=", 0) == 0)
             overrides.emplace_back(arg.substr(6));
           else if (!arg.empty() && arg[0] == '-')
@@ -112,6 +122,12 @@ main(int argc, char **argv)
   };
   try
     {
+      if (!mesh_file.empty())
+        {
+          if (rank == 0)
+            export_mesh(scene, mesh_file);
+          return 0;
+        }
       Solid solid(scene);
       solid.setup();
       solid.run(resume);
