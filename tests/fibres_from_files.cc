@@ -50,8 +50,9 @@ main()
     {
       std::string output;
       const int   status = run_sarcomere(
-        source + "/tests/land2015_problem3_coarse.prm --set Fibres/Source=file"
-                 " --set \"Fibres/File name=" +
+        source +
+          "/tests/land2015_problem3_coarse.prm --set Fibres/Source=file"
+            " --set \"Fibres/File name=" +
           source + "/tests/data/" + file + "\" --set Output/Directory=run_" +
           name,
         output);
@@ -69,8 +70,7 @@ main()
       for (unsigned int i = 0; i < apex[r].size() && i < apex[0].size(); ++i)
         difference = std::max(difference, std::abs(apex[r][i] - apex[0][i]));
       deallog << files[r].first << " against text: apex positions "
-              << (!apex[0].empty() && difference <= 1e-10 ? "agree" :
-                                                            "DIFFER")
+              << (!apex[0].empty() && difference <= 1e-10 ? "agree" : "DIFFER")
               << " to 1e-10 mm" << std::endl;
     }
 }

@@ -11,18 +11,19 @@ namespace
   const std::string source = SARCOMERE_SOURCE_DIR;
 
   void
-  run_case(const std::string &name, const std::string &file,
+  run_case(const std::string &name,
+           const std::string &file,
            const std::string &extra = "")
   {
     std::string output;
     const int   status = run_sarcomere(
-      source + "/tests/land2015_problem3_coarse.prm --set Fibres/Source=file "
-               "--set \"Fibres/File name=" +
+      source +
+        "/tests/land2015_problem3_coarse.prm --set Fibres/Source=file "
+          "--set \"Fibres/File name=" +
         file + "\" --set Output/Directory=run " + extra,
       output);
-    output = replace_all(output,
-                         std::filesystem::current_path().string() + "/",
-                         "");
+    output =
+      replace_all(output, std::filesystem::current_path().string() + "/", "");
     output = replace_all(output, source + "/", "");
     deallog << name << ": exit status " << status << std::endl
             << Utilities::trim(output) << std::endl;
@@ -32,7 +33,7 @@ namespace
 int
 main()
 {
-  LogInitializer log(6, /*with_mpi=*/false);
+  LogInitializer    log(6, /*with_mpi=*/false);
   const std::string data = source + "/tests/data/";
 
   run_case("missing array",

@@ -47,8 +47,8 @@ main()
 
   const FieldFile reference = read_field_file(data + "encodings/ascii.vtu");
   deallog << "ascii.vtu: " << reference.points.size() << " points, "
-          << reference.cells.size() << " cells; "
-          << reference.array_names() << std::endl;
+          << reference.cells.size() << " cells; " << reference.array_names()
+          << std::endl;
   for (const std::string name : {"binary",
                                  "binary_zlib",
                                  "appended_raw",
@@ -60,15 +60,13 @@ main()
         read_field_file(data + "encodings/" + name + ".vtu");
       double points = file.points.size() == reference.points.size() ? 0 : 1;
       for (unsigned int i = 0; i < file.points.size() && points == 0; ++i)
-        points = std::max(points,
-                          file.points[i].distance(reference.points[i]));
+        points = std::max(points, file.points[i].distance(reference.points[i]));
       deallog << name << ".vtu: points " << verdict(points, 0) << ", cells "
               << (file.cells == reference.cells &&
                       file.cell_types == reference.cell_types ?
                     "same" :
                     "DIFFERENT");
-      for (const std::string array :
-           {"fibres", "depolarization_time", "label"})
+      for (const std::string array : {"fibres", "depolarization_time", "label"})
         deallog << ", " << array << ' '
                 << verdict(difference(file.point_array(array),
                                       reference.point_array(array)),
@@ -87,8 +85,7 @@ main()
 
   const FieldFile xdmf = read_field_file(data + "problem3_fibres.xdmf");
   deallog << "problem3_fibres.xdmf: " << xdmf.points.size() << " points, "
-          << xdmf.cells.size() << " cells; " << xdmf.array_names()
-          << std::endl;
+          << xdmf.cells.size() << " cells; " << xdmf.array_names() << std::endl;
   double points = xdmf.points.size() == reference.points.size() ? 0 : 1;
   for (unsigned int i = 0; i < xdmf.points.size() && points == 0; ++i)
     points = std::max(points, xdmf.points[i].distance(reference.points[i]));
@@ -108,8 +105,8 @@ main()
              {});
   Triangulation<3> triangulation;
   make_mesh(scene.mesh, triangulation);
-  const std::vector<double> text = read_numbers(data + "problem3_fibres.txt",
-                                                "text");
+  const std::vector<double> text =
+    read_numbers(data + "problem3_fibres.txt", "text");
   for (const std::string file : {"problem3_fibres.vtu",
                                  "problem3_fibres.xdmf",
                                  "encodings/appended_base64_zlib.vtu"})
@@ -124,14 +121,14 @@ main()
               << field.values.size() / 3 << " vertices, fibres "
               << verdict(d, 0) << " as the text file's" << std::endl;
     }
-  const MeshField material = read_mesh_field(data +
-                                               "encodings/appended_raw.vtu",
-                                             "file",
-                                             "material",
-                                             "array",
-                                             1,
-                                             triangulation,
-                                             true);
+  const MeshField material =
+    read_mesh_field(data + "encodings/appended_raw.vtu",
+                    "file",
+                    "material",
+                    "array",
+                    1,
+                    triangulation,
+                    true);
   // The file's cells are the mesh's, so cell c holds c % 4.
   bool in_order = material.values.size() == triangulation.n_active_cells();
   for (unsigned int c = 0; c < material.values.size(); ++c)

@@ -67,20 +67,20 @@ namespace sarcomere
       fe = std::make_unique<FE_Q<3>>(1);
     const Quadrature<3> at_vertices(fe->get_unit_support_points());
     const auto         &mapping = triangulation.begin_active()
-                              ->reference_cell()
-                              .template get_default_linear_mapping<3>();
-    FEValues<3>      values(mapping,
+                            ->reference_cell()
+                            .template get_default_linear_mapping<3>();
+    FEValues<3>               values(mapping,
                        *fe,
                        at_vertices,
                        update_values | update_quadrature_points);
-    const FibreField fibre_field(scene.fibres,
+    const FibreField          fibre_field(scene.fibres,
                                  triangulation,
                                  scene.mesh.ellipsoid);
-    const SheetField sheet_field(scene.fibres,
+    const SheetField          sheet_field(scene.fibres,
                                  triangulation,
                                  scene.mesh.ellipsoid);
-    const unsigned int n_vertices = triangulation.n_vertices();
-    std::vector<double> fibres(3 * n_vertices), sheets(3 * n_vertices);
+    const unsigned int        n_vertices = triangulation.n_vertices();
+    std::vector<double>       fibres(3 * n_vertices), sheets(3 * n_vertices);
     std::vector<Tensor<1, 3>> cell_fibres, cell_sheets;
     for (const auto &cell : triangulation.active_cell_iterators())
       {
@@ -104,7 +104,7 @@ namespace sarcomere
 
     // Cells: the active cells, then the boundary faces.
     std::vector<std::vector<unsigned int>> cells;
-    std::vector<double> types, material_ids, boundary_ids;
+    std::vector<double>                    types, material_ids, boundary_ids;
     for (const auto &cell : triangulation.active_cell_iterators())
       {
         std::vector<unsigned int> c;

@@ -62,9 +62,9 @@ namespace sarcomere
         return k;
       }
 
-      const std::vector<Point<3>>                              &points;
-      const double                                              tolerance;
-      const double                                              bin;
+      const std::vector<Point<3>>                                  &points;
+      const double                                                  tolerance;
+      const double                                                  bin;
       std::map<std::array<long long, 3>, std::vector<unsigned int>> bins;
     };
   } // namespace
@@ -79,9 +79,8 @@ namespace sarcomere
                   const bool              cell_data_allowed)
   {
     const FieldFile   field = read_field_file(file);
-    const std::string named =
-      "The array '" + array_name + "' (" + array_entry + ") of " + file +
-      " (" + file_entry + ")";
+    const std::string named = "The array '" + array_name + "' (" + array_entry +
+                              ") of " + file + " (" + file_entry + ")";
     const FieldArray *array    = field.point_array(array_name);
     const bool        per_cell = array == nullptr;
     if (per_cell)
@@ -101,17 +100,16 @@ namespace sarcomere
                            std::to_string(n_components) + " are needed."));
     for (std::size_t i = 0; i < array->values.size(); ++i)
       AssertThrow(std::isfinite(array->values[i]),
-                  ExcMessage(named + " is not finite (" +
-                             (std::isnan(array->values[i]) ? "NaN" :
-                                                             "infinite") +
-                             ") at " + (per_cell ? "cell " : "point ") +
-                             std::to_string(i / n_components) +
-                             " (counted from 0 in the file)" +
-                             (n_components > 1 ?
-                                ", component " +
-                                  std::to_string(i % n_components + 1) :
-                                std::string()) +
-                             "."));
+                  ExcMessage(
+                    named + " is not finite (" +
+                    (std::isnan(array->values[i]) ? "NaN" : "infinite") +
+                    ") at " + (per_cell ? "cell " : "point ") +
+                    std::to_string(i / n_components) +
+                    " (counted from 0 in the file)" +
+                    (n_components > 1 ?
+                       ", component " + std::to_string(i % n_components + 1) :
+                       std::string()) +
+                    "."));
 
     double smallest = std::numeric_limits<double>::max();
     for (const auto &cell : triangulation.active_cell_iterators())
@@ -135,19 +133,22 @@ namespace sarcomere
           if (used[v])
             {
               const unsigned int p = finder.find(vertices[v]);
-              AssertThrow(p != numbers::invalid_unsigned_int,
-                          ExcMessage(
-                            file + " (" + file_entry + ") has no point at "
-                            "vertex " + std::to_string(v) + " " +
-                            format_point(vertices[v]) +
-                            " of the mesh (within " + [&] {
-                              std::ostringstream t;
-                              t << std::setprecision(3) << tolerance;
-                              return t.str();
-                            }() + "), so its point data '" + array_name +
-                            "' cannot be matched to the mesh vertices. The "
-                            "file must hold the mesh as used, after "
-                            "Mesh/Global refinements."));
+              AssertThrow(
+                p != numbers::invalid_unsigned_int,
+                ExcMessage(file + " (" + file_entry +
+                           ") has no point at "
+                           "vertex " +
+                           std::to_string(v) + " " + format_point(vertices[v]) +
+                           " of the mesh (within " +
+                           [&] {
+                             std::ostringstream t;
+                             t << std::setprecision(3) << tolerance;
+                             return t.str();
+                           }() +
+                           "), so its point data '" + array_name +
+                           "' cannot be matched to the mesh vertices. The "
+                           "file must hold the mesh as used, after "
+                           "Mesh/Global refinements."));
               copy(p, v);
             }
         return result;
@@ -169,7 +170,7 @@ namespace sarcomere
     result.values.assign(n_components * triangulation.n_active_cells(), 0.);
     for (const auto &cell : triangulation.active_cell_iterators())
       {
-        unsigned int found = finder.find(cell->center());
+        unsigned int                    found  = finder.find(cell->center());
         Triangulation<3>::cell_iterator coarse = cell;
         while (found == numbers::invalid_unsigned_int && coarse->level() > 0)
           {
@@ -180,11 +181,12 @@ namespace sarcomere
                     ExcMessage(file + " (" + file_entry +
                                ") has no volume cell whose centroid is that "
                                "of active cell " +
-                               std::to_string(cell->active_cell_index()) +
-                               " " + format_point(cell->center()) +
+                               std::to_string(cell->active_cell_index()) + " " +
+                               format_point(cell->center()) +
                                " of the mesh (or of its coarse cell), so "
                                "its cell data '" +
-                               array_name + "' cannot be matched to the mesh "
+                               array_name +
+                               "' cannot be matched to the mesh "
                                "cells."));
         copy(index[found], cell->active_cell_index());
       }

@@ -6,9 +6,6 @@
 
 #include <sarcomere/io/field_file.h>
 
-#include <boost/property_tree/ptree.hpp>
-#include <boost/property_tree/xml_parser.hpp>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -24,6 +21,8 @@
 #include <string_view>
 #include <tuple>
 
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
 #include <zlib.h>
 
 namespace sarcomere
@@ -80,7 +79,7 @@ namespace sarcomere
       }
 
       std::string
-      attribute(const ptree &node,
+      attribute(const ptree       &node,
                 const std::string &name,
                 const std::string &fallback) const
       {
@@ -105,14 +104,14 @@ namespace sarcomere
               const std::string &what) const;
 
       FieldArray
-      data_array(const ptree &node,
-                 const std::size_t n_tuples,
+      data_array(const ptree       &node,
+                 const std::size_t  n_tuples,
                  const std::string &what) const;
 
-      const std::string file;
-      std::string       text;     // the whole file
-      std::string_view  appended; // the bytes after AppendedData's '_'
-      std::string       appended_encoding;
+      const std::string     file;
+      std::string           text;     // the whole file
+      std::string_view      appended; // the bytes after AppendedData's '_'
+      std::string           appended_encoding;
       std::set<std::size_t> appended_offsets;
       bool                  big_endian  = false;
       bool                  compressed  = false;
@@ -261,7 +260,7 @@ namespace sarcomere
         for (std::size_t i = 0; i < bytes.size(); i += size)
           std::reverse(bytes.begin() + i, bytes.begin() + i + size);
       std::vector<double> values(bytes.size() / size);
-      const char         *p = bytes.data();
+      const char         *p   = bytes.data();
       const auto          get = [&](auto v, const std::size_t i) {
         std::memcpy(&v, p + i * sizeof(v), sizeof(v));
         return static_cast<double>(v);
@@ -310,13 +309,13 @@ namespace sarcomere
                           const std::string &what_in) const
     {
       FieldArray array;
-      array.name             = attribute(node, "Name", "");
-      const std::string what = what_in + (array.name.empty() ?
-                                            std::string() :
-                                            " '" + array.name + "'");
+      array.name = attribute(node, "Name", "");
+      const std::string what =
+        what_in +
+        (array.name.empty() ? std::string() : " '" + array.name + "'");
       const std::string components = attribute(node, "NumberOfComponents", "1");
       char             *end        = nullptr;
-      const long        n_components = std::strtol(components.c_str(), &end, 10);
+      const long n_components      = std::strtol(components.c_str(), &end, 10);
       if (*end != '\0' || n_components < 1)
         fail(what + " has NumberOfComponents = '" + components + "'");
       array.n_components       = n_components;
@@ -355,12 +354,13 @@ namespace sarcomere
             bytes = payload(appended.substr(offset), what);
           else if (appended_encoding == "base64")
             {
-              const auto next = appended_offsets.upper_bound(offset);
+              const auto        next = appended_offsets.upper_bound(offset);
               const std::size_t stop_at =
                 next == appended_offsets.end() ? appended.size() : *next;
-              bytes = payload(
-                base64_decode(appended.substr(offset, stop_at - offset), what),
-                what);
+              bytes =
+                payload(base64_decode(appended.substr(offset, stop_at - offset),
+                                      what),
+                        what);
             }
           else
             fail("the AppendedData encoding '" + appended_encoding +
@@ -399,7 +399,7 @@ namespace sarcomere
 
       // Appended raw data are not XML: parse the XML before them and keep
       // the bytes after the '_' that starts them.
-      std::string xml = text;
+      std::string xml   = text;
       const auto  start = text.find("<AppendedData");
       if (start != std::string::npos)
         {
@@ -414,7 +414,7 @@ namespace sarcomere
             close = text.size(); // truncated: sizes are checked per array
           appended = std::string_view(text).substr(underscore + 1,
                                                    close - underscore - 1);
-          xml = text.substr(0, tag_end + 1) + "</AppendedData></VTKFile>";
+          xml      = text.substr(0, tag_end + 1) + "</AppendedData></VTKFile>";
         }
       ptree tree;
       try
@@ -470,10 +470,8 @@ namespace sarcomere
           {
             if (name == "DataArray" &&
                 attribute(child, "format", "") == "appended")
-              appended_offsets.insert(
-                std::strtoull(attribute(child, "offset", "0").c_str(),
-                              nullptr,
-                              10));
+              appended_offsets.insert(std::strtoull(
+                attribute(child, "offset", "0").c_str(), nullptr, 10));
             collect(child);
           }
       };
@@ -533,7 +531,8 @@ namespace sarcomere
             }
           const unsigned int corners = volume_cell_corners(types[c]);
           if (corners > 0 && cell.size() < corners)
-            fail("cell " + std::to_string(c) + " has too few points for its "
+            fail("cell " + std::to_string(c) +
+                 " has too few points for its "
                  "type");
           result.cell_types.push_back(static_cast<unsigned int>(types[c]));
           result.cells.push_back(std::move(cell));
@@ -550,8 +549,7 @@ namespace sarcomere
                 arrays->push_back(data_array(
                   child, n, "the " + std::string(section) + " DataArray"));
                 if (arrays->back().name.empty())
-                  fail("a " + std::string(section) +
-                       " DataArray has no Name");
+                  fail("a " + std::string(section) + " DataArray has no Name");
               }
       return result;
     }

@@ -9,9 +9,6 @@
 
 #include <sarcomere/io/field_file.h>
 
-#include <boost/property_tree/ptree.hpp>
-#include <boost/property_tree/xml_parser.hpp>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +17,8 @@
 #include <map>
 #include <sstream>
 
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
 #include <hdf5.h>
 
 namespace sarcomere
@@ -65,13 +64,13 @@ namespace sarcomere
 
       // The numbers of the DataItem of `node` and its Dimensions.
       std::vector<double>
-      data_item(const ptree               &node,
-                const std::string         &what,
+      data_item(const ptree              &node,
+                const std::string        &what,
                 std::vector<std::size_t> &dimensions) const;
 
       std::vector<double>
-      read_hdf5(const std::string         &location,
-                const std::string         &what,
+      read_hdf5(const std::string        &location,
+                const std::string        &what,
                 std::vector<std::size_t> &dimensions) const;
 
       const std::string           file;
@@ -79,8 +78,8 @@ namespace sarcomere
     };
 
     std::vector<double>
-    XdmfReader::read_hdf5(const std::string         &location,
-                          const std::string         &what,
+    XdmfReader::read_hdf5(const std::string        &location,
+                          const std::string        &what,
                           std::vector<std::size_t> &dimensions) const
     {
       const auto colon = location.rfind(':');
@@ -101,16 +100,15 @@ namespace sarcomere
         fail(what + ": " + h5.string() + " is not a readable HDF5 file");
       std::vector<double> values;
       std::string         problem;
-      const hid_t         data =
-        H5Lexists(h5_file, dataset.c_str(), H5P_DEFAULT) > 0 ?
-                  H5Dopen2(h5_file, dataset.c_str(), H5P_DEFAULT) :
-                  -1;
+      const hid_t data = H5Lexists(h5_file, dataset.c_str(), H5P_DEFAULT) > 0 ?
+                           H5Dopen2(h5_file, dataset.c_str(), H5P_DEFAULT) :
+                           -1;
       if (data < 0)
         problem = "the HDF5 file " + h5.string() + " has no dataset " + dataset;
       else
         {
-          const hid_t space = H5Dget_space(data);
-          const int   rank  = H5Sget_simple_extent_ndims(space);
+          const hid_t          space = H5Dget_space(data);
+          const int            rank  = H5Sget_simple_extent_ndims(space);
           std::vector<hsize_t> dims(std::max(rank, 0));
           H5Sget_simple_extent_dims(space, dims.data(), nullptr);
           std::size_t n = 1;
@@ -142,8 +140,8 @@ namespace sarcomere
     }
 
     std::vector<double>
-    XdmfReader::data_item(const ptree               &node,
-                          const std::string         &what,
+    XdmfReader::data_item(const ptree              &node,
+                          const std::string        &what,
                           std::vector<std::size_t> &dimensions) const
     {
       const auto item = node.get_child_optional("DataItem");
@@ -194,7 +192,8 @@ namespace sarcomere
               char        *end   = nullptr;
               const double value = std::strtod(word.c_str(), &end);
               if (*end != '\0')
-                fail(what + ": '" + word + "' in the XML DataItem is not a "
+                fail(what + ": '" + word +
+                     "' in the XML DataItem is not a "
                      "number");
               values.push_back(value);
             }
@@ -284,7 +283,7 @@ namespace sarcomere
             result.points[i][d] = xyz[3 * i + d];
       }
       {
-        const ptree &topology       = mesh->get_child("Topology");
+        const ptree &topology = mesh->get_child("Topology");
         const auto [vtk_type, nodes] =
           volume_topologies.at(topology_type(topology));
         const auto connectivity = data_item(topology, "the Topology", dims);
@@ -327,9 +326,9 @@ namespace sarcomere
                   continue;
                 auto &arrays =
                   center == "Node" ? result.point_data : result.cell_data;
-                if ((center == "Node" ? result.point_array(array.name) :
-                                        result.cell_array(array.name)) !=
-                    nullptr)
+                if ((center == "Node" ?
+                       result.point_array(array.name) :
+                       result.cell_array(array.name)) != nullptr)
                   continue; // later times of a time series
                 array.values = data_item(child, what, dims);
                 const std::size_t n =
@@ -339,7 +338,8 @@ namespace sarcomere
                        std::to_string(dims[0]) + " tuples, but the mesh has " +
                        std::to_string(n) +
                        (center == "Node" ? " points" : " cells"));
-                array.n_components = array.values.size() / std::max<std::size_t>(n, 1);
+                array.n_components =
+                  array.values.size() / std::max<std::size_t>(n, 1);
                 if (n == 0)
                   array.n_components = 1;
                 arrays.push_back(std::move(array));

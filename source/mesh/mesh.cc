@@ -10,9 +10,11 @@
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <sarcomere/io/field_file.h>
 #include <sarcomere/mesh/mesh.h>
 #include <sarcomere/utilities/input.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -31,11 +33,15 @@ namespace sarcomere
       prm.declare_entry("Type",
                         "box",
                         Patterns::Selection(
-                          "box|box tetrahedra|gmsh|truncated ellipsoid"),
+                          "box|box tetrahedra|gmsh|file|truncated ellipsoid"),
                         "box: hexahedra on [lower, upper corner]; box "
                         "tetrahedra: the same box, each hexahedron split into "
                         "5 tetrahedra; gmsh: read File name (ASCII .msh 2.2 or "
                         "4.x), physical surface tags become boundary ids; "
+                        "file: read the hexahedra or tetrahedra of a .vtu or "
+                        ".xdmf File name, boundary ids from the Boundary id "
+                        "array of its faces, material ids from the Material "
+                        "id array (doc/inputs.md); "
                         "truncated ellipsoid: the hexahedral left-ventricle "
                         "wall of Land et al. 2015 (base 0, endocardium 1, "
                         "epicardium 2).");
@@ -56,8 +62,21 @@ namespace sarcomere
       prm.declare_entry("File name",
                         "",
                         Patterns::Anything(),
-                        "Gmsh mesh file, relative to the folder of the scene "
-                        "file.");
+                        "Gmsh (Type = gmsh) or .vtu/.xdmf (Type = file) mesh "
+                        "file, relative to the folder of the scene file.");
+      prm.declare_entry("Boundary id array",
+                        "boundary_id",
+                        Patterns::Anything(),
+                        "For Type = file: the cell-data array of the file's "
+                        "boundary faces (triangles, quadrilaterals) that "
+                        "holds their boundary ids; faces it does not list, "
+                        "or all if the file has no such array, get id 0.");
+      prm.declare_entry("Material id array",
+                        "material_id",
+                        Patterns::Anything(),
+                        "For Type = file: the cell-data array that holds the "
+                        "volume cells' material ids (0 if the file has no "
+                        "such array).");
       prm.declare_entry("Global refinements",
                         "0",
                         Patterns::Integer(0, 8),
@@ -121,7 +140,9 @@ namespace sarcomere
                                  "corner in every coordinate."));
         }
       subdivisions.assign(n.begin(), n.end());
-      file_name = prm.get("File name");
+      file_name         = prm.get("File name");
+      boundary_id_array = prm.get("Boundary id array");
+      material_id_array = prm.get("Material id array");
       if (!file_name.empty())
         file_name = resolve_path(scene_directory, file_name);
       global_refinements = prm.get_integer("Global refinements");
@@ -158,9 +179,14 @@ namespace sarcomere
                         "ellipsoid off its exact surfaces: change the "
                         "Ellipsoid radii instead."));
         }
-      AssertThrow(type != "gmsh" || !file_name.empty(),
-                  ExcMessage("Mesh/File name is required with Mesh/Type = "
-                             "gmsh."));
+      AssertThrow((type != "gmsh" && type != "file") || !file_name.empty(),
+                  ExcMessage("Mesh/File name is required with Mesh/Type = " +
+                             type + "."));
+      AssertThrow(type != "file" || is_field_file(file_name),
+                  ExcMessage("Mesh/Type = file reads .vtu and .xdmf files; "
+                             "Mesh/File name = " +
+                             file_name +
+                             " is neither (Gmsh files: Mesh/Type = gmsh)."));
     }
     prm.leave_subsection();
   }
@@ -413,6 +439,103 @@ namespace sarcomere
     }
   } // namespace
 
+  namespace
+  {
+    // The volume cells of a .vtu or .xdmf file, with boundary ids from the
+    // Boundary id array of its faces and material ids from the Material id
+    // array of its volume cells.
+    void
+    read_mesh_file(const MeshParameters &parameters,
+                   Triangulation<3>     &triangulation)
+    {
+      const FieldFile   file = read_field_file(parameters.file_name);
+      const std::string named =
+        "The mesh file " + parameters.file_name + " (Mesh/File name)";
+      const auto integer_array = [&](const std::string &name,
+                                     const std::string &entry) {
+        const FieldArray *array = file.cell_array(name);
+        if (array != nullptr)
+          {
+            AssertThrow(array->n_components == 1,
+                        ExcMessage(named + ": its array '" + name + "' (" +
+                                   entry + ") has " +
+                                   std::to_string(array->n_components) +
+                                   " components, 1 is needed."));
+            for (std::size_t i = 0; i < array->values.size(); ++i)
+              {
+                const double v = array->values[i];
+                AssertThrow(v == std::floor(v) && v >= -1 && v < 255,
+                            ExcMessage(named + ": its array '" + name + "' (" +
+                                       entry + ") holds " + std::to_string(v) +
+                                       " at cell " + std::to_string(i) +
+                                       ", not an id from 0 to 254 (or -1)."));
+              }
+          }
+        return array;
+      };
+      const FieldArray *boundary_ids =
+        integer_array(parameters.boundary_id_array, "Mesh/Boundary id array");
+      const FieldArray *material_ids =
+        integer_array(parameters.material_id_array, "Mesh/Material id array");
+
+      // deal.II numbers the vertices of hexahedra and quadrilaterals
+      // lexicographically, VTK and XDMF around the faces.
+      const unsigned int       hex[8]  = {0, 1, 3, 2, 4, 5, 7, 6};
+      const unsigned int       quad[4] = {0, 1, 3, 2};
+      std::vector<CellData<3>> cells;
+      SubCellData              faces;
+      bool                     hexahedra = false, tetrahedra = false;
+      for (std::size_t c = 0; c < file.cells.size(); ++c)
+        {
+          const auto        &points  = file.cells[c];
+          const unsigned int corners = volume_cell_corners(file.cell_types[c]);
+          if (corners > 0)
+            {
+              CellData<3> cell(corners);
+              for (unsigned int v = 0; v < corners; ++v)
+                cell.vertices[v] = points[corners == 8 ? hex[v] : v];
+              cell.material_id = material_ids != nullptr ?
+                                   static_cast<types::material_id>(
+                                     std::max(0., material_ids->values[c])) :
+                                   0;
+              cells.push_back(cell);
+              (corners == 8 ? hexahedra : tetrahedra) = true;
+            }
+          else if ((file.cell_types[c] == 9 || file.cell_types[c] == 5) &&
+                   boundary_ids != nullptr && boundary_ids->values[c] >= 0)
+            {
+              const unsigned int n = file.cell_types[c] == 9 ? 4 : 3;
+              CellData<2>        face(n);
+              for (unsigned int v = 0; v < n; ++v)
+                face.vertices[v] = points[n == 4 ? quad[v] : v];
+              face.boundary_id =
+                static_cast<types::boundary_id>(boundary_ids->values[c]);
+              faces.boundary_quads.push_back(face);
+            }
+        }
+      AssertThrow(!cells.empty(),
+                  ExcMessage(named + " holds no volume cells (tetrahedra or "
+                                     "hexahedra)."));
+      AssertThrow(!(hexahedra && tetrahedra),
+                  ExcMessage(named + " mixes hexahedra and tetrahedra, which "
+                                     "is not supported."));
+      std::vector<Point<3>> vertices = file.points;
+      GridTools::delete_unused_vertices(vertices, cells, faces);
+      if (hexahedra)
+        GridTools::consistently_order_cells(cells);
+      try
+        {
+          triangulation.create_triangulation(vertices, cells, faces);
+        }
+      catch (const ExceptionBase &exc)
+        {
+          AssertThrow(false,
+                      ExcMessage(named + " does not make a valid mesh: " +
+                                 error_message(exc)));
+        }
+    }
+  } // namespace
+
   void
   make_mesh(const MeshParameters &parameters, Triangulation<3> &triangulation)
   {
@@ -457,6 +580,21 @@ namespace sarcomere
         check_cells(triangulation,
                     "The truncated ellipsoid of the Mesh subsection",
                     "");
+      }
+    else if (parameters.type == "file")
+      {
+        read_mesh_file(parameters, triangulation);
+        check_cells(triangulation,
+                    "The mesh file " + parameters.file_name +
+                      " (Mesh/File name)",
+                    " (volume cells counted from 0 in the order of the file)");
+        parameters.check_memory(
+          triangulation.n_active_cells() * refined,
+          triangulation.all_reference_cells_are_simplex(),
+          "The " + std::to_string(triangulation.n_active_cells()) +
+            " cells of the mesh file " + parameters.file_name +
+            " (Mesh/File name) and Mesh/Global refinements = " +
+            std::to_string(parameters.global_refinements));
       }
     else
       {

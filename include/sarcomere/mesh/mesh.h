@@ -1,4 +1,5 @@
-// Meshes: the built-in box (hexahedra or tetrahedra) and Gmsh files.
+// Meshes: the built-in box (hexahedra or tetrahedra), the truncated
+// ellipsoid, Gmsh files and .vtu/.xdmf files.
 #ifndef sarcomere_mesh_mesh_h
 #define sarcomere_mesh_mesh_h
 
@@ -17,11 +18,14 @@ namespace sarcomere
 
   struct MeshParameters
   {
-    std::string type; // box | box tetrahedra | gmsh | truncated ellipsoid
-    Point<3>    lower_corner;               // box
-    Point<3>    upper_corner;               // box
-    std::vector<unsigned int> subdivisions; // box, per direction
-    std::string               file_name;    // gmsh, absolute after parsing
+    std::string
+             type; // box | box tetrahedra | gmsh | file | truncated ellipsoid
+    Point<3> lower_corner;                       // box
+    Point<3> upper_corner;                       // box
+    std::vector<unsigned int> subdivisions;      // box, per direction
+    std::string               file_name;         // gmsh, file: absolute
+    std::string               boundary_id_array; // file: faces' boundary ids
+    std::string               material_id_array; // file: cells' material ids
     unsigned int              global_refinements;
     double                    distortion; // random interior distortion
     double                    scaling;    // applied to vertex coordinates
@@ -63,7 +67,8 @@ namespace sarcomere
   };
 
   // Box boundary ids: x=lower 0, x=upper 1, y=lower 2, y=upper 3, z=lower 4,
-  // z=upper 5. Gmsh meshes take their boundary ids from physical surface tags.
+  // z=upper 5. Gmsh meshes take their boundary ids from physical surface tags,
+  // .vtu/.xdmf meshes from the Boundary id array of their faces.
   // Truncated ellipsoid: base 0, endocardium 1, epicardium 2
   // (doc/geometry.md), with manifolds that keep refined and quadratic cells
   // on the exact surfaces.
