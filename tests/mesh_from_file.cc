@@ -44,7 +44,7 @@ namespace
 int
 main()
 {
-  LogInitializer log(6, /*with_mpi=*/false);
+  LogInitializer    log(6, /*with_mpi=*/false);
   const std::string cwd = std::filesystem::current_path().string();
 
   std::string output;
@@ -53,9 +53,8 @@ main()
           << std::endl;
   const std::string from_file =
     " --set Mesh/Type=file --set \"Mesh/File name=" + cwd + "/first.vtu\"";
-  status =
-    run_sarcomere(scene + "run" + from_file + " --write-mesh second.vtu",
-                  output);
+  status = run_sarcomere(scene + "run" + from_file + " --write-mesh second.vtu",
+                         output);
   deallog << "export of the mesh read back: exit status " << status << ", "
           << (read_file("second.vtu") == read_file("first.vtu") ?
                 "identical to the first export" :
@@ -65,7 +64,7 @@ main()
   // Problem 3 on the generated ellipsoid and on the mesh read back: the
   // same vertices and cells, flat faces instead of the ellipsoid's
   // manifolds, so the apex differs by the geometry only.
-  status = run_sarcomere(scene + "ellipsoid", output);
+  status               = run_sarcomere(scene + "ellipsoid", output);
   const auto ellipsoid = Utilities::split_string_list(
     last_row(read_file("ellipsoid/statistics.csv")), ',');
   status += run_sarcomere(scene + "read_back" + from_file, output);
@@ -86,8 +85,9 @@ main()
                 << std::endl;
       }
 
-  status = run_sarcomere(scene + "run --set Mesh/Type=file --set \"Mesh/File "
-                                 "name=" +
+  status = run_sarcomere(scene +
+                           "run --set Mesh/Type=file --set \"Mesh/File "
+                           "name=" +
                            source +
                            "/tests/data/problem3_fibres.xdmf\" --write-mesh "
                            "xdmf.vtu",

@@ -205,7 +205,10 @@ namespace sarcomere
     }
 
     // The per-vertex `data` of `cell` divided by `scale`, interpolated to
-    // its quadrature point q.
+    // its quadrature point q. The vectors are axes (f0 and -f0 are the same
+    // fibre, and fibre tools write either sign): each is turned to the side
+    // of the cell's longest one before they are summed, so that opposite
+    // signs neither cancel nor tilt the interpolated axis.
     Tensor<1, 3>
     interpolate(const typename Triangulation<3>::active_cell_iterator &cell,
                 const FEValues<3>               &linear_values,
@@ -214,10 +217,20 @@ namespace sarcomere
                 const double                     scale)
     {
       Tensor<1, 3> f;
-      if (scale > 0)
-        for (const unsigned int v : cell->vertex_indices())
-          f += linear_values.shape_value(v, q) *
-               (data[cell->vertex_index(v)] / scale);
+      if (scale == 0)
+        return f;
+      Tensor<1, 3> reference;
+      for (const unsigned int v : cell->vertex_indices())
+        {
+          const Tensor<1, 3> a = data[cell->vertex_index(v)] / scale;
+          if (a.norm_square() > reference.norm_square())
+            reference = a;
+        }
+      for (const unsigned int v : cell->vertex_indices())
+        {
+          const Tensor<1, 3> a = data[cell->vertex_index(v)] / scale;
+          f += linear_values.shape_value(v, q) * (a * reference < 0 ? -a : a);
+        }
       return f;
     }
 
