@@ -21,6 +21,7 @@ namespace sarcomere
                         "Once a scene has been read and set up without error, "
                         "the run removes the files an earlier run left there "
                         "(solution-*.vtu, solution.pvd, statistics.csv, "
+                        "statistics_columns.csv, "
                         "checkpoint-*.bin), so that the folder always holds "
                         "the results of one run; a run that stops at its "
                         "input leaves them as they were. Two runs cannot "
@@ -30,6 +31,22 @@ namespace sarcomere
                         Patterns::Bool(),
                         "Write one VTU file per output step and a PVD time "
                         "series.");
+      prm.declare_entry("Deformed configuration",
+                        "false",
+                        Patterns::Bool(),
+                        "Write the VTU files on the deformed configuration "
+                        "(every written point moved by the displacement u). "
+                        "With false they hold the reference configuration, "
+                        "and ParaView shows the deformed shape with the "
+                        "filter Warp By Vector on the array displacement.");
+      prm.declare_entry("Units",
+                        "unspecified",
+                        Patterns::Selection("unspecified|SI|mm-kPa-s"),
+                        "The unit system the scene's numbers are in: SI (m, "
+                        "Pa, s) or mm-kPa-s (mm, kPa, s). Used only to label "
+                        "the units in statistics_columns.csv; the solver "
+                        "itself is unit-free. unspecified labels them as "
+                        "'length unit', 'stress unit', ...");
       prm.declare_entry("Interval",
                         "1",
                         Patterns::Integer(1),
@@ -81,6 +98,8 @@ namespace sarcomere
     prm.enter_subsection("Output");
     directory           = prm.get("Directory");
     write_vtu           = prm.get_bool("Write VTU");
+    deformed            = prm.get_bool("Deformed configuration");
+    units               = prm.get("Units");
     interval            = prm.get_integer("Interval");
     print_timing        = prm.get_bool("Print timing");
     checkpoint_interval = prm.get_integer("Checkpoint interval");

@@ -18,6 +18,8 @@ namespace sarcomere
   {
     std::string  directory; // relative to the working directory
     bool         write_vtu;
+    bool         deformed; // VTU points moved by u
+    std::string  units;    // SI, mm-kPa-s or unspecified: labels only
     unsigned int interval; // write a VTU every `interval` steps
     bool         print_timing;
     unsigned int checkpoint_interval; // steps between checkpoints, 0: none

@@ -1,15 +1,14 @@
-// The solution for ParaView: one VTU file per written step and a PVD
-// index, with the displacement, the pressure and cell averages of the
-// quadrature-point fields.
+// The solution for ParaView: one VTU file per written step (one piece per
+// MPI rank and a PVTU record of them) and a PVD index. Point data: the
+// displacement and the pressure. Cell data (VTK CellData, one value per
+// cell, shared by the sub-cells a cell is written as): the averages over
+// the cell of the quadrature-point fields. With Output/Deformed
+// configuration, the points are moved by the displacement (doc/output.md).
 #ifndef sarcomere_output_vtu_output_h
 #define sarcomere_output_vtu_output_h
 
-#include <deal.II/dofs/dof_handler.h>
-#include <deal.II/fe/fe_system.h>
-
 #include <sarcomere/postprocessing/solver_access.h>
 
-#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,7 +19,6 @@ namespace sarcomere
   {
   public:
     explicit VTUOutput(const SolverAccess &access);
-    ~VTUOutput();
 
     // Writes solution-NNNNN.vtu for the last accepted state and rewrites
     // solution.pvd.
@@ -39,12 +37,28 @@ namespace sarcomere
       pvd_records = records;
     }
 
+    // A cell field: its name and number of components (1 or 3).
+    struct CellField
+    {
+      std::string  name;
+      unsigned int n_components;
+    };
+    const std::vector<CellField> &
+    cell_fields() const
+    {
+      return fields;
+    }
+
   private:
     const SolverAccess                         &access;
-    std::vector<std::string>                    field_names;
-    std::unique_ptr<FiniteElement<3>>           cell_data_fe; // DG0 fields
-    DoFHandler<3>                               cell_data_dof_handler;
+    std::vector<CellField>                      fields;
+    unsigned int                                n_values = 0; // per cell
     std::vector<std::pair<double, std::string>> pvd_records;
+
+    // The cell averages of the fields, cell by cell (owned cells, in the
+    // order of the written patches), n_values each.
+    std::vector<double>
+    cell_averages() const;
   };
 } // namespace sarcomere
 
