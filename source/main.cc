@@ -6,9 +6,13 @@
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/solid.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <new>
+#include <sstream>
 
 namespace
 {
@@ -16,7 +20,9 @@ namespace
     "usage: [mpirun -np N] sarcomere SCENE.prm [--set "
     "\"Subsection/Entry=value\"]...\n"
     "       sarcomere SCENE.prm --resume [--set ...]\n"
+    "       sarcomere SCENE.prm --quiet [--set ...]\n"
     "       sarcomere --print-parameters\n"
+    "       sarcomere --write-parameters FILE.prm\n"
     "       sarcomere --help\n"
     "\n"
     "Solves the quasi-static finite-strain mechanics of the scene and writes\n"
@@ -24,9 +30,50 @@ namespace
     "  --set S/E=V         override an entry of the scene (repeatable)\n"
     "  --resume            continue from the newest checkpoint in\n"
     "                      Output/Directory (Output/Checkpoint interval)\n"
+    "  --quiet             no line per step: only errors and the summary\n"
     "  --print-parameters  print every entry with its default, pattern and\n"
-    "                      documentation\n";
-}
+    "                      documentation\n"
+    "  --write-parameters FILE\n"
+    "                      write a scene file with every entry at its\n"
+    "                      default and its documentation as comments (an\n"
+    "                      existing FILE is never overwritten)\n";
+
+  // A complete scene to start from: every entry with its default, the
+  // documentation as comments. Refuses an existing `file` ("x": create
+  // only), and removes what it wrote if the write fails.
+  void
+  write_parameters(const std::string &file)
+  {
+    using namespace sarcomere;
+    ParameterHandler prm;
+    Scene().declare_parameters(prm);
+    std::ostringstream text;
+    text << "# A sarcomere scene: every entry with its default value and its\n"
+            "# documentation; change what the scene needs, delete the rest.\n";
+    prm.print_parameters(text, ParameterHandler::PRM);
+    AssertThrow(!file.empty(),
+                ExcMessage("--write-parameters needs a file name."));
+    std::FILE *out = std::fopen(file.c_str(), "wx");
+    AssertThrow(out != nullptr,
+                ExcMessage("--write-parameters: cannot create " + file + ": " +
+                           (errno == EEXIST ?
+                              std::string("the file exists (it is never "
+                                          "overwritten; choose another name)") :
+                              std::string(std::strerror(errno))) +
+                           "."));
+    const std::string content = text.str();
+    const bool        written =
+      std::fwrite(content.data(), 1, content.size(), out) == content.size();
+    const bool closed = std::fclose(out) == 0;
+    if (!written || !closed)
+      {
+        std::remove(file.c_str());
+        AssertThrow(false,
+                    ExcMessage("--write-parameters: cannot write " + file +
+                               " (is the disk full?)."));
+      }
+  }
+} // namespace
 
 int
 main(int argc, char **argv)
@@ -35,6 +82,7 @@ main(int argc, char **argv)
   // The command line and the scene first: input errors need no MPI.
   Scene scene;
   bool  resume = false;
+  bool  quiet  = false;
   try
     {
       std::string              scene_file;
@@ -64,6 +112,16 @@ main(int argc, char **argv)
             }
           else if (arg == "--resume")
             resume = true;
+          else if (arg == "--quiet")
+            quiet = true;
+          else if (arg == "--write-parameters")
+            {
+              if (i + 1 >= argc)
+                throw std::runtime_error("--write-parameters needs a file "
+                                         "name.");
+              write_parameters(argv[++i]);
+              return 0;
+            }
           else if (arg.rfind("--set=", 0) == 0)
             overrides.emplace_back(arg.substr(6));
           else if (!arg.empty() && arg[0] == '-')
@@ -113,6 +171,7 @@ main(int argc, char **argv)
   try
     {
       Solid solid(scene);
+      solid.set_quiet(quiet);
       solid.setup();
       solid.run(resume);
     }

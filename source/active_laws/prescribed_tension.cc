@@ -26,6 +26,8 @@ namespace sarcomere
       {
         tension =
           make_function_parser<3>(prm.get("Tension"), 1, "x,y,z,t", "Tension");
+        tension_at_time =
+          make_function_parser<3>(prm.get("Tension"), 1, "x,y,z,t", "Tension");
       }
 
       void
@@ -46,6 +48,21 @@ namespace sarcomere
         tension->set_time(t_new);
       }
 
+      bool
+      prescribes_tension() const override
+      {
+        return true;
+      }
+
+      // A parser of its own: the assembly's parser keeps the step's time.
+      double
+      prescribed_tension(const ActivePoint &point,
+                         const double       t) const override
+      {
+        tension_at_time->set_time(t);
+        return tension_at_time->value(point.position);
+      }
+
       ActiveStress
       stress(const ActivePoint &point,
              const std::vector<double> &,
@@ -57,6 +74,7 @@ namespace sarcomere
 
     private:
       std::unique_ptr<FunctionParser<3>> tension;
+      std::unique_ptr<FunctionParser<3>> tension_at_time;
     };
   } // namespace
 } // namespace sarcomere

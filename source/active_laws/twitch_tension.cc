@@ -56,6 +56,20 @@ namespace sarcomere
         time = t_new;
       }
 
+      bool
+      prescribes_tension() const override
+      {
+        return true;
+      }
+
+      double
+      prescribed_tension(const ActivePoint &point,
+                         const double       t) const override
+      {
+        const double tau = (t - point.depolarization_time) / time_to_peak;
+        return tau <= 0 ? 0. : peak_tension * tau * std::exp(1. - tau);
+      }
+
       // No state and no dependence on the strain: sigma1D is a function of
       // the time since depolarisation only.
       ActiveStress
@@ -64,10 +78,7 @@ namespace sarcomere
              const double,
              std::vector<double> *) const override
       {
-        const double tau = (time - point.depolarization_time) / time_to_peak;
-        if (tau <= 0)
-          return {0., 0.};
-        return {peak_tension * tau * std::exp(1. - tau), 0.};
+        return {prescribed_tension(point, time), 0.};
       }
 
     private:

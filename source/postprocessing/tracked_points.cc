@@ -57,13 +57,18 @@ namespace sarcomere
       }
   }
 
-  std::vector<std::string>
+  std::vector<StatisticsColumn>
   TrackedPoints::columns() const
   {
-    std::vector<std::string> names;
+    std::vector<StatisticsColumn> names;
     for (const auto &[label, x] : access.scene().output.points)
-      for (const char *c : {":x", ":y", ":z"})
-        names.push_back(label + c);
+      for (const char *c : {"x", "y", "z"})
+        names.push_back({label + ':' + c,
+                         Quantity::length,
+                         std::string(c) +
+                           " of the deformed position of the "
+                           "point '" +
+                           label + "' of Postprocessing/Points"});
     return names;
   }
 

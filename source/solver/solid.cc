@@ -4,15 +4,19 @@
 #include <sarcomere/solver/step_control.h>
 #include <sarcomere/utilities/output_file.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+
+#include <unistd.h>
 
 namespace sarcomere
 {
   Solid::Solid(const Scene &scene)
     : scene(scene)
     , pcout(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    , progress(std::cout, Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     , timer(pcout,
             scene.output.print_timing ? TimerOutput::summary :
                                         TimerOutput::never,
@@ -46,6 +50,9 @@ namespace sarcomere
         nonlinear_solver.set_circulation(circulation.get());
       }
 
+    auto loads = std::make_unique<PrescribedLoads>(access);
+    if (!loads->empty())
+      postprocessors.push_back(std::move(loads));
     if (scene.active_law_name != "none")
       postprocessors.push_back(
         std::make_unique<ActiveStressStatistics>(access));
@@ -58,7 +65,7 @@ namespace sarcomere
         postprocessors.push_back(std::move(energy));
       }
     tracked_points = std::make_unique<TrackedPoints>(access);
-    statistics.set_columns(statistics_columns());
+    statistics.set_columns(statistics_columns(), scene.output.units);
     if (scene.output.write_vtu)
       vtu_output = std::make_unique<VTUOutput>(access);
   }
@@ -182,27 +189,53 @@ namespace sarcomere
     return tracked_points->positions();
   }
 
-  std::vector<std::string>
+  std::vector<StatisticsColumn>
   Solid::statistics_columns() const
   {
-    std::vector<std::string> columns = {"step",
-                                        "time",
-                                        "newton_iterations",
-                                        "jacobian_updates",
-                                        "linear_iterations",
-                                        "initial_residual",
-                                        "final_residual"};
+    std::vector<StatisticsColumn> columns = {
+      {"step", Quantity::none, "accepted time step, 0 for the initial state"},
+      {"time", Quantity::time, "time t of the accepted state"},
+      {"newton_iterations",
+       Quantity::none,
+       "Newton iterations of the step (0 at step 0)"},
+      {"jacobian_updates",
+       Quantity::none,
+       "Jacobian assemblies and factorisations of the step"},
+      {"linear_iterations",
+       Quantity::none,
+       "linear solver iterations of the step: FGMRES iterations, or one "
+       "per solve with the direct solver"},
+      {"initial_residual",
+       Quantity::force,
+       "largest entry |R|_inf of the residual at the start of Newton's "
+       "method (0 at step 0)"},
+      {"final_residual",
+       Quantity::force,
+       "largest entry |R|_inf of the residual of the accepted state (0 at "
+       "step 0)"}};
     if (circulation)
-      for (const char *column : {"lv_pressure",
-                                 "lv_volume",
-                                 "aortic_pressure",
-                                 "aortic_flow",
-                                 "phase"})
-        columns.push_back(column);
+      columns.insert(
+        columns.end(),
+        {{"lv_pressure",
+          Quantity::stress,
+          "cavity (left ventricular) pressure"},
+         {"lv_volume",
+          Quantity::volume,
+          "cavity volume the circulation sees (equal to cavity_volume)"},
+         {"aortic_pressure",
+          Quantity::stress,
+          "pressure of the Windkessel (the aorta)"},
+         {"aortic_flow",
+          Quantity::flow,
+          "flow from the cavity into the aorta (positive in ejection)"},
+         {"phase",
+          Quantity::none,
+          "cardiac phase: 0 filling, 1 isovolumic contraction, 2 ejection, 3 "
+          "isovolumic relaxation"}});
     for (const auto &postprocessor : postprocessors)
-      for (const std::string &column : postprocessor->columns())
+      for (const StatisticsColumn &column : postprocessor->columns())
         columns.push_back(column);
-    for (const std::string &column : tracked_points->columns())
+    for (const StatisticsColumn &column : tracked_points->columns())
       columns.push_back(column);
     return columns;
   }
@@ -211,13 +244,14 @@ namespace sarcomere
   Solid::statistics_row(const unsigned int  step,
                         const NewtonReport &report) const
   {
-    std::vector<double> row = {double(step),
-                               time,
-                               double(report.iterations),
-                               double(report.jacobian_updates),
-                               double(report.linear_iterations),
-                               report.residuals.front(),
-                               report.residuals.back()};
+    const bool          solved = !report.residuals.empty(); // not step 0
+    std::vector<double> row    = {double(step),
+                                  time,
+                                  double(report.iterations),
+                                  double(report.jacobian_updates),
+                                  double(report.linear_iterations),
+                               solved ? report.residuals.front() : 0.,
+                               solved ? report.residuals.back() : 0.};
     if (circulation)
       row.insert(row.end(),
                  {circulation->pressure(),
@@ -291,8 +325,41 @@ namespace sarcomere
       pcout << "  (* the run ended before the end of this beat)" << std::endl;
   }
 
+  void
+  Solid::set_quiet(const bool quiet)
+  {
+    progress.set_condition(!quiet && pcout.is_active());
+  }
+
   namespace
   {
+    // The wall time left, estimated from the wall time and the simulated
+    // time so far: "  left 1h02m", "  left 3m20s", "  left 12s".
+    std::string
+    time_left(const double wall_so_far,
+              const double simulated_so_far,
+              const double simulated_left)
+    {
+      if (!(simulated_so_far > 0) || !(wall_so_far > 0))
+        return "";
+      const double seconds =
+        std::max(0., wall_so_far * simulated_left / simulated_so_far);
+      if (!std::isfinite(seconds))
+        return "";
+      const long         s = std::lround(seconds);
+      std::ostringstream out;
+      out << "  left ";
+      if (s >= 3600)
+        out << s / 3600 << 'h' << std::setw(2) << std::setfill('0')
+            << (s % 3600) / 60 << 'm';
+      else if (s >= 60)
+        out << s / 60 << 'm' << std::setw(2) << std::setfill('0') << s % 60
+            << 's';
+      else
+        out << s << 's';
+      return out.str();
+    }
+
     std::string
     residual_list(const std::vector<double> &residuals)
     {
@@ -313,7 +380,8 @@ namespace sarcomere
       const auto starts = [&](const char *prefix) {
         return name.rfind(prefix, 0) == 0;
       };
-      return name == "statistics.csv" || name == "solution.pvd" ||
+      return name == "statistics.csv" || name == "statistics_columns.csv" ||
+             name == "solution.pvd" ||
              (starts("solution-") && name.size() > 4 &&
               (name.substr(name.size() - 4) == ".vtu" ||
                name.substr(name.size() - 5) == ".pvtu")) ||
@@ -423,13 +491,13 @@ namespace sarcomere
     const MPI_Comm     comm    = discretisation.mpi_communicator;
     const unsigned int rank    = Utilities::MPI::this_mpi_process(comm);
     const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
-    pcout << "sarcomere: " << discretisation.description() << ", "
-          << discretisation.triangulation.n_active_cells() << " cells, "
-          << discretisation.dof_handler.n_dofs() << " DoFs, "
-          << nonlinear_solver.get_linear_solver().description();
+    progress << "sarcomere: " << discretisation.description() << ", "
+             << discretisation.triangulation.n_active_cells() << " cells, "
+             << discretisation.dof_handler.n_dofs() << " DoFs, "
+             << nonlinear_solver.get_linear_solver().description();
     if (n_ranks > 1)
-      pcout << ", " << n_ranks << " MPI ranks";
-    pcout << std::endl;
+      progress << ", " << n_ranks << " MPI ranks";
+    progress << std::endl;
     const std::string &directory = scene.output.directory;
     if (rank == 0)
       std::filesystem::create_directories(directory);
@@ -469,7 +537,8 @@ namespace sarcomere
         restore(c, step, n_newton, step_control);
         if (rank == 0)
           statistics.resume(statistics_file, c.statistics_rows);
-        pcout << "resuming at step " << step << ", t = " << time << std::endl;
+        progress << "resuming at step " << step << ", t = " << time
+                 << std::endl;
       }
     else
       {
@@ -480,11 +549,21 @@ namespace sarcomere
             if (is_result_file(entry.path().filename().string()))
               std::filesystem::remove(entry.path());
         MPI_Barrier(comm);
+        // The initial state is the row of step 0.
+        const std::vector<double> row = statistics_row(0, NewtonReport());
         if (rank == 0)
-          statistics.start(statistics_file);
+          {
+            statistics.start(statistics_file);
+            statistics.add_row(row);
+          }
         if (vtu_output)
           vtu_output->write(0);
       }
+    // The estimate of the time left is for a person at a terminal: output
+    // to a file or a pipe (tests, scripts) does not depend on the machine.
+    const bool   show_time_left = isatty(STDOUT_FILENO) == 1;
+    Timer        loop_clock;
+    const double loop_start = time;
     while (!step_control.finished(time))
       {
         const double       t_new  = step_control.next_time(time);
@@ -495,28 +574,34 @@ namespace sarcomere
             last << "last residual " << std::scientific << std::setprecision(3)
                  << report.residuals.back();
             step_control.reject(t_new, last.str());
-            pcout << "  step to t = " << std::setprecision(8) << t_new
-                  << " did not converge (" << residual_list(report.residuals)
-                  << "): halving the step to " << std::defaultfloat
-                  << std::setprecision(6) << step_control.step_size()
-                  << std::endl;
+            progress << "  step to t = " << std::setprecision(8) << t_new
+                     << " did not converge (" << residual_list(report.residuals)
+                     << "): halving the step to " << std::defaultfloat
+                     << std::setprecision(6) << step_control.step_size()
+                     << std::endl;
             continue;
           }
         step_control.accept();
         ++step;
         n_newton += report.iterations;
-        pcout << "step " << std::setw(4) << step << "  t = " << std::setw(10)
-              << std::setprecision(6) << time << "  Newton " << std::setw(2)
-              << report.iterations << "  J " << report.jacobian_updates;
+        progress << "step " << std::setw(4) << step << "  t = " << std::setw(10)
+                 << std::setprecision(6) << time << "  Newton " << std::setw(2)
+                 << report.iterations << "  J " << report.jacobian_updates;
         if (nonlinear_solver.get_linear_solver().is_iterative())
-          pcout << "  linear " << report.linear_iterations;
+          progress << "  linear " << report.linear_iterations;
         if (circulation)
-          pcout << "  phase " << static_cast<unsigned int>(circulation->phase())
-                << std::fixed << std::setprecision(1) << "  p "
-                << circulation->pressure() / mmHg << " mmHg  V "
-                << circulation->volume() / mL << " mL";
-        pcout << ' ' << residual_list(report.residuals) << std::defaultfloat
-              << std::setprecision(6) << std::endl;
+          progress << "  phase "
+                   << static_cast<unsigned int>(circulation->phase())
+                   << std::fixed << std::setprecision(1) << "  p "
+                   << circulation->pressure() / mmHg << " mmHg  V "
+                   << circulation->volume() / mL << " mL";
+        progress << ' ' << residual_list(report.residuals) << std::defaultfloat
+                 << std::setprecision(6);
+        if (show_time_left)
+          progress << time_left(loop_clock.wall_time(),
+                                time - loop_start,
+                                scene.time.end_time - time);
+        progress << std::endl;
 
         const std::vector<double> row = statistics_row(step, report);
         if (rank == 0)

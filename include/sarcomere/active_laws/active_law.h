@@ -98,6 +98,22 @@ namespace sarcomere
       (void)t_new;
     }
 
+    // Whether sigma1D is a prescribed function of the point and the time
+    // (not of the strain or a state), and its value at `point` and time t:
+    // the statistics column prescribed_tension. Called on one thread.
+    virtual bool
+    prescribes_tension() const
+    {
+      return false;
+    }
+    virtual double
+    prescribed_tension(const ActivePoint &point, const double t) const
+    {
+      (void)point;
+      (void)t;
+      return 0;
+    }
+
     // sigma1D at t_new for the trial fibre strain e1D, from the committed
     // state `state` at t_old; the trial state goes into `trial` if it is not
     // null. Pure and thread-safe: called at every Newton iterate.

@@ -11,10 +11,16 @@ namespace sarcomere
   public:
     using Postprocessor::Postprocessor;
 
-    std::vector<std::string>
+    std::vector<StatisticsColumn>
     columns() const override
     {
-      return {"mean_active_stress", "max_active_stress"};
+      return {{"mean_active_stress",
+               Quantity::stress,
+               "sigma1D, the active fibre stress (1st Piola-Kirchhoff "
+               "per fibre), averaged over the quadrature points"},
+              {"max_active_stress",
+               Quantity::stress,
+               "the largest sigma1D of all quadrature points"}};
     }
 
     std::vector<double>

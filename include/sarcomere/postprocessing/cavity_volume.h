@@ -12,10 +12,13 @@ namespace sarcomere
   public:
     using Postprocessor::Postprocessor;
 
-    std::vector<std::string>
+    std::vector<StatisticsColumn>
     columns() const override
     {
-      return {"cavity_volume"};
+      return {{"cavity_volume",
+               Quantity::volume,
+               "volume enclosed by Postprocessing/Cavity boundary ids and "
+               "the closing plane through the Cavity base point, deformed"}};
     }
 
     std::vector<double>

@@ -24,13 +24,24 @@ namespace sarcomere
   public:
     EnergyBalance(const SolverAccess &access, const Circulation &circulation);
 
-    std::vector<std::string>
+    std::vector<StatisticsColumn>
     columns() const override
     {
-      return {"active_work",
-              "pressure_work",
-              "dashpot_dissipation",
-              "stored_energy"};
+      return {{"active_work",
+               Quantity::energy,
+               "work delivered by the active fibre stress since t = 0"},
+              {"pressure_work",
+               Quantity::energy,
+               "work of the cavity pressure on the blood since t = 0 "
+               "(-int p dV: the stroke work)"},
+              {"dashpot_dissipation",
+               Quantity::energy,
+               "energy dissipated by the spring-dashpot supports since "
+               "t = 0"},
+              {"stored_energy",
+               Quantity::energy,
+               "passive strain energy plus the energy of the support "
+               "springs"}};
     }
 
     // Accumulates the step from the previous call to the accepted state.

@@ -6,6 +6,7 @@
 #define sarcomere_postprocessing_solver_access_h
 
 
+#include <sarcomere/postprocessing/statistics.h>
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/discretisation.h>
 #include <sarcomere/solver/linear_algebra.h>
@@ -64,9 +65,10 @@ namespace sarcomere
     const double                 &time_;
   };
 
-  // A postprocessor adds columns to statistics.csv, evaluated on the last
-  // accepted state; values() is called on every MPI rank and returns the
-  // global values on every rank.
+  // A postprocessor adds columns to statistics.csv (each declared with its
+  // quantity and meaning), evaluated on the last accepted state; values()
+  // is called on every MPI rank and returns the global values on every
+  // rank.
   class Postprocessor
   {
   public:
@@ -75,7 +77,7 @@ namespace sarcomere
     {}
     virtual ~Postprocessor() = default;
 
-    virtual std::vector<std::string>
+    virtual std::vector<StatisticsColumn>
     columns() const = 0;
 
     virtual std::vector<double>

@@ -13,7 +13,7 @@ namespace sarcomere
     // naming it.
     explicit TrackedPoints(const SolverAccess &access);
 
-    std::vector<std::string>
+    std::vector<StatisticsColumn>
     columns() const override;
 
     std::vector<double>

@@ -14,6 +14,7 @@
 #include <sarcomere/postprocessing/active_stress.h>
 #include <sarcomere/postprocessing/cavity_volume.h>
 #include <sarcomere/postprocessing/energy_balance.h>
+#include <sarcomere/postprocessing/prescribed_loads.h>
 #include <sarcomere/postprocessing/solver_access.h>
 #include <sarcomere/postprocessing/statistics.h>
 #include <sarcomere/postprocessing/tracked_points.h>
@@ -49,8 +50,15 @@ namespace sarcomere
     void
     setup();
 
+    // With `quiet`, run() prints no line per step (nor the opening line):
+    // only the summary at the end.
+    void
+    set_quiet(const bool quiet);
+
     // The whole time loop with output; with `resume`, from the newest
-    // checkpoint in Output/Directory. Call setup() first.
+    // checkpoint in Output/Directory. Call setup() first. Prints one line
+    // per step (step, time, Newton iterations, residuals and, on a
+    // terminal only, the estimated wall time left) and the summary.
     void
     run(const bool resume = false);
 
@@ -140,7 +148,7 @@ namespace sarcomere
 
     // The columns of statistics.csv and a row of them for the accepted
     // state.
-    std::vector<std::string>
+    std::vector<StatisticsColumn>
     statistics_columns() const;
     std::vector<double>
     statistics_row(const unsigned int step, const NewtonReport &report) const;
@@ -157,7 +165,8 @@ namespace sarcomere
     accept_step(const VectorType &start, const double t);
 
     const Scene           &scene;
-    ConditionalOStream     pcout; // rank 0
+    ConditionalOStream     pcout;    // rank 0
+    ConditionalOStream     progress; // rank 0 unless quiet
     mutable TimerOutput    timer;
     Discretisation         discretisation;
     QuadraturePointHistory point_history;

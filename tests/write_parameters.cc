@@ -1,0 +1,74 @@
+// sarcomere --write-parameters FILE writes a complete scene: every entry at
+// its default with its documentation as comments; the file runs as a scene
+// (here with overrides to a tiny, short run) and gives the run of an empty
+// scene file; an existing FILE is never overwritten (a clear error, exit
+// status 1, the file unchanged). --quiet leaves out the per-step lines and
+// keeps the summary.
+#include <sstream>
+
+#include "tests.h"
+
+namespace
+{
+  unsigned int
+  count_lines(const std::string &text, const std::string &start)
+  {
+    unsigned int       n = 0;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+      n += line.rfind(start, 0) == 0;
+    return n;
+  }
+} // namespace
+
+int
+main()
+{
+  LogInitializer log(6, /*with_mpi=*/false);
+  std::string    output;
+  int            status = run_sarcomere("--write-parameters full.prm", output);
+  const std::string written = read_file("full.prm");
+  deallog << "written: exit status " << status << ", "
+          << count_lines(written, "  set ") + count_lines(written, "    set ") +
+               count_lines(written, "      set ") + count_lines(written, "set ")
+          << " entries, documented: "
+          << (written.find("# Follower pressure p(x, y, z, t)") !=
+                  std::string::npos ?
+                "yes" :
+                "NO")
+          << std::endl;
+
+  write_file("keep.prm", "# my scene\n");
+  status = run_sarcomere("--write-parameters keep.prm", output);
+  deallog << "existing file: exit status " << status << ", file unchanged: "
+          << (read_file("keep.prm") == "# my scene\n" ? "yes" : "NO")
+          << std::endl
+          << output;
+
+  // The written scene runs, and is the scene of an empty file.
+  const std::string tiny =
+    " --set \"Mesh/Subdivisions=2, 1, 1\" --set \"Time/End time=0.2\" "
+    "--set \"Boundary conditions/Dirichlet=0: xyz\" --set \"Boundary "
+    "conditions/Pressure boundary ids=1\" --set \"Boundary "
+    "conditions/Pressure=0.1 * t\" --set \"Output/Print timing=false\" "
+    "--set Output/Directory=";
+  status = run_sarcomere("full.prm" + tiny + "from_full", output);
+  deallog << "the written scene runs: exit status " << status << std::endl
+          << output;
+  write_file("empty.prm", "");
+  std::string empty_output;
+  status =
+    run_sarcomere("empty.prm --quiet" + tiny + "from_empty", empty_output);
+  deallog << "an empty scene: exit status " << status
+          << ", same statistics.csv: "
+          << (read_file("from_full/statistics.csv") ==
+                  read_file("from_empty/statistics.csv") ?
+                "yes" :
+                "NO")
+          << std::endl;
+  deallog << "--quiet: " << count_lines(empty_output, "step ")
+          << " step lines (without: " << count_lines(output, "step ")
+          << "), summary: "
+          << (count_lines(empty_output, "summary:") == 1 ? "yes" : "NO")
+          << std::endl;
+}
