@@ -5,6 +5,7 @@
 #include <sarcomere/utilities/output_file.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -561,7 +562,12 @@ namespace sarcomere
       }
     // The estimate of the time left is for a person at a terminal: output
     // to a file or a pipe (tests, scripts) does not depend on the machine.
-    const bool   show_time_left = isatty(STDOUT_FILENO) == 1;
+    // mpirun gives every rank a pseudo-terminal wherever its own output
+    // goes, so under mpirun there is no estimate.
+    const bool show_time_left =
+      isatty(STDOUT_FILENO) == 1 &&
+      std::getenv("OMPI_COMM_WORLD_SIZE") == nullptr &&
+      std::getenv("PMI_SIZE") == nullptr;
     Timer        loop_clock;
     const double loop_start = time;
     while (!step_control.finished(time))
