@@ -123,7 +123,11 @@ main()
   const auto &phase   = columns["phase"];
   const auto &volume  = columns["lv_volume"];
   const auto &time    = columns["time"];
-  deallog << "steps " << phase.size() << std::endl;
+  // The step numbers, from 0 (the initial state).
+  std::vector<unsigned int> step;
+  for (const double s : columns["step"])
+    step.push_back(static_cast<unsigned int>(s));
+  deallog << "steps " << step.back() << std::endl;
 
   // Runs of equal phase, and the volume error while an isovolumic phase
   // holds the volume of the step before it began.
@@ -133,9 +137,9 @@ main()
       std::size_t j = i;
       while (j + 1 < phase.size() && phase[j + 1] == phase[i])
         ++j;
-      deallog << phase_names[static_cast<int>(phase[i])] << ": steps " << i + 1
-              << " to " << j + 1 << ", t = " << time[i] << " to " << time[j]
-              << std::endl;
+      deallog << phase_names[static_cast<int>(phase[i])] << ": steps "
+              << step[i] << " to " << step[j] << ", t = " << time[i] << " to "
+              << time[j] << std::endl;
       if ((phase[i] == 1 || phase[i] == 3) && i > 0)
         for (std::size_t k = i; k <= j; ++k)
           max_volume_error =
