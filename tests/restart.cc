@@ -175,7 +175,13 @@ main()
           << message(read_file("full_disk.log"))
           << "temporary files left: " << (leftovers ? "YES" : "no")
           << std::endl;
-  shell("(ulimit -f 1; export PMIX_MCA_gds=hash; trap \"\" XFSZ; " + exe + " " +
+  // 2 kB: statistics_columns.csv (1.1 kB) fits, statistics.csv does not.
+  // Without checkpoints (which drop the kept Jacobian) its rows are those
+  // of an uninterrupted run without checkpoints.
+  shell(exe + " " + scene +
+        " --set Output/Directory=plain --set \"Output/Write VTU=false\"");
+  const std::string plain = read_file("plain/statistics.csv");
+  shell("(ulimit -f 2; export PMIX_MCA_gds=hash; trap \"\" XFSZ; " + exe + " " +
         scene +
         " --set Output/Directory=full_statistics --set \"Output/Write "
         "VTU=false\" 2>&1; echo $? > full_statistics.status) | cat > "
@@ -187,7 +193,7 @@ main()
           << std::count(rows.begin(), rows.end(), '\n') - 1
           << ", each complete and equal to "
           << "the uninterrupted run's: "
-          << (full.rfind(rows, 0) == 0 ? "yes" : "NO") << std::endl;
+          << (plain.rfind(rows, 0) == 0 ? "yes" : "NO") << std::endl;
 
   // A heartbeat: the circulation (phase, pressures, volumes, beat records)
   // and the energy balance are part of the checkpoint. Killed once the
