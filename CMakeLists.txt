@@ -113,7 +113,16 @@ foreach(_test install_package installed_headers)
                    -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
                    -P ${CMAKE_SOURCE_DIR}/tests/${_test}.cmake)
 endforeach()
-# installed_headers compiles 38 translation units, in series (ccache makes a
-# second run fast).
+# installed_headers compiles 38 translation units, one per core (ccache
+# makes a second run fast).
 set_tests_properties(install_package PROPERTIES TIMEOUT 900)
 set_tests_properties(installed_headers PROPERTIES TIMEOUT 3600)
+
+# scripts/plot_statistics.py on a run of the cube twitch, with Debian's
+# python3 (which has matplotlib).
+add_test(NAME plot_statistics
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DSARCOMERE=$<TARGET_FILE:sarcomere> -DPYTHON=/usr/bin/python3
+                 -P ${CMAKE_SOURCE_DIR}/tests/plot_statistics.cmake)
+set_tests_properties(plot_statistics PROPERTIES TIMEOUT 600)

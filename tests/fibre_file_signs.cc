@@ -62,13 +62,13 @@ namespace
     const FibreField         fibre_field(parameters, triangulation, ellipsoid);
     const SheetField         sheet_field(parameters, triangulation, ellipsoid);
 
-    const FE_Q<3>  fe(1);
-    MappingQ<3>    mapping(1);
-    FEValues<3>    values(mapping,
+    const FE_Q<3> fe(1);
+    MappingQ<3>   mapping(1);
+    FEValues<3>   values(mapping,
                        fe,
                        QGauss<3>(3),
                        update_values | update_quadrature_points);
-    const auto     cell = triangulation.begin_active();
+    const auto    cell = triangulation.begin_active();
     values.reinit(cell);
     std::vector<Tensor<1, 3>> f, s;
     fibre_field.at_quadrature_points(cell, values, f);
@@ -84,10 +84,10 @@ namespace
   {
     double angle = 0;
     for (unsigned int q = 0; q < a.size(); ++q)
-      angle = std::max(angle,
-                       std::asin(std::min(1.,
-                                          cross_product_3d(a[q], b[q]).norm())) *
-                         180. / numbers::PI);
+      angle =
+        std::max(angle,
+                 std::asin(std::min(1., cross_product_3d(a[q], b[q]).norm())) *
+                   180. / numbers::PI);
     return angle;
   }
 } // namespace
@@ -95,7 +95,7 @@ namespace
 int
 main()
 {
-  LogInitializer log(4, false);
+  LogInitializer   log(4, false);
   Triangulation<3> triangulation;
   GridGenerator::hyper_cube(triangulation);
 
@@ -116,11 +116,9 @@ main()
     {
       const Tensor<1, 3> &f = consistent.first[q], &s = consistent.second[q];
       largest_from_x =
-        std::max(largest_from_x,
-                 std::atan2(f[1], f[0]) * 180. / numbers::PI);
-      worst_norm = std::max({worst_norm,
-                             std::abs(f.norm() - 1.),
-                             std::abs(s.norm() - 1.)});
+        std::max(largest_from_x, std::atan2(f[1], f[0]) * 180. / numbers::PI);
+      worst_norm = std::max(
+        {worst_norm, std::abs(f.norm() - 1.), std::abs(s.norm() - 1.)});
       worst_orthogonality = std::max(worst_orthogonality, std::abs(f * s));
     }
   deallog << "consistent signs: fibres within 21 deg of x: "

@@ -4,6 +4,7 @@
 // scene file; an existing FILE is never overwritten (a clear error, exit
 // status 1, the file unchanged). --quiet leaves out the per-step lines and
 // keeps the summary.
+#include <filesystem>
 #include <sstream>
 
 #include "tests.h"
@@ -26,7 +27,9 @@ main()
 {
   LogInitializer log(6, /*with_mpi=*/false);
   std::string    output;
-  int            status = run_sarcomere("--write-parameters full.prm", output);
+  // A fresh file: a run of this test before left its own.
+  std::filesystem::remove("full.prm");
+  int status = run_sarcomere("--write-parameters full.prm", output);
   const std::string written = read_file("full.prm");
   deallog << "written: exit status " << status << ", "
           << count_lines(written, "  set ") + count_lines(written, "    set ") +
