@@ -82,6 +82,10 @@ int
 main(int argc, char **argv)
 {
   using namespace sarcomere;
+  // A failed deal.II assertion (Debug builds: also a KINSOL failure) throws
+  // instead of aborting: it is reported as an error, or as a step that did
+  // not converge.
+  deal_II_exceptions::disable_abort_on_exception();
   // The command line and the scene first: input errors need no MPI.
   Scene       scene;
   bool        resume = false;

@@ -20,7 +20,8 @@ namespace sarcomere
     declare_active_law_parameters(prm);
     ActivationParameters::declare_parameters(prm);
     BoundaryConditionParameters::declare_parameters(prm);
-    CirculationParameters::declare_parameters(prm);
+    declare_cavity_parameters(prm);
+    declare_coupling_parameters(prm);
     TimeParameters::declare_parameters(prm);
     nonlinear_solver.declare_parameters(prm);
     LinearSolverParameters::declare_parameters(prm);
@@ -37,18 +38,28 @@ namespace sarcomere
     active_law = create_active_law(prm, active_law_name);
     activation.parse_parameters(prm, directory);
     boundary_conditions.parse_parameters(prm);
-    circulation.parse_parameters(prm);
+    cavities = parse_cavity_parameters(prm);
+    coupling = create_coupling(prm, coupling_name);
     time.parse_parameters(prm);
     boundary_conditions.check_times =
       sample_times(time.end_time, time.time_step);
-    circulation.check(boundary_conditions.check_times);
+    if (coupling)
+      {
+        std::vector<std::string> names;
+        for (const Cavity &cavity : cavities)
+          names.push_back(cavity.name);
+        try
+          {
+            coupling->check_inputs(names, boundary_conditions.check_times);
+          }
+        catch (const std::exception &exc)
+          {
+            AssertThrow(false, ExcMessage(error_message(exc)));
+          }
+      }
     nonlinear_solver.parse_parameters(prm);
     linear_solver.parse_parameters(prm);
     output.parse_parameters(prm);
-    AssertThrow(!circulation.enabled || !output.cavity_ids.empty(),
-                ExcMessage("Circulation/Model = windkessel needs the cavity: "
-                           "set Postprocessing/Cavity boundary ids (and "
-                           "Cavity base point)."));
 
     // Refuse a generated mesh too large for the memory before anything is
     // allocated (a Gmsh file is checked when it has been read).

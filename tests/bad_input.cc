@@ -320,18 +320,47 @@ main()
   // The circulation and the spring-dashpot supports.
   const std::string windkessel = "--set \"Circulation/Model=windkessel\" ";
   run_case("windkessel without a cavity", good_scene, windkessel);
-  const std::string cavity =
-    windkessel + "--set \"Postprocessing/Cavity boundary ids=4\" " +
-    "--set \"Postprocessing/Cavity base point=0, 0, -1\" ";
+  const std::string cavity = windkessel +
+                             "--set \"Cavities/Boundary ids=lv: 4\" " +
+                             "--set \"Cavities/Base points=lv: 0, 0, -1\" ";
   run_case("zero compliance",
            good_scene,
-           cavity + "--set \"Circulation/Compliance=0\"");
+           cavity + "--set \"Circulation/windkessel/Compliance=0\"");
   run_case("atrial pressure that is not an expression",
            good_scene,
-           cavity + "--set \"Circulation/Atrial pressure=1000 *\"");
+           cavity + "--set \"Circulation/windkessel/Atrial pressure=1000 *\"");
   run_case("atrial pressure that is not finite",
            good_scene,
-           cavity + "--set \"Circulation/Atrial pressure=1 / (t - 0.5)\"");
+           cavity +
+             "--set \"Circulation/windkessel/Atrial pressure=1 / (t - 0.5)\"");
+  run_case("windkessel with two cavities",
+           good_scene,
+           windkessel + "--set \"Cavities/Boundary ids=lv: 4; rv: 5\"");
+  run_case("cavity without a name",
+           good_scene,
+           "--set \"Cavities/Boundary ids=4\"");
+  run_case("cavity named twice",
+           good_scene,
+           "--set \"Cavities/Boundary ids=lv: 4; lv: 5\"");
+  run_case("cavity boundary id that is not a number",
+           good_scene,
+           "--set \"Cavities/Boundary ids=lv: four\"");
+  run_case("cavity boundary id not on the mesh",
+           good_scene,
+           "--set \"Cavities/Boundary ids=lv: 9\"");
+  run_case("base point of an unknown cavity",
+           good_scene,
+           "--set \"Cavities/Boundary ids=lv: 4\" "
+           "--set \"Cavities/Base points=rv: 0, 0, 1\"");
+  run_case("base point with two coordinates",
+           good_scene,
+           "--set \"Cavities/Boundary ids=lv: 4\" "
+           "--set \"Cavities/Base points=lv: 0, 1\"");
+  run_case("prescribed pressures that do not match the cavities",
+           good_scene,
+           "--set \"Circulation/Model=prescribed pressure\" "
+           "--set \"Cavities/Boundary ids=lv: 4; rv: 5\" "
+           "--set \"Circulation/prescribed pressure/Pressure=t\"");
   run_case("Robin boundary id not on the mesh",
            good_scene,
            bc + "Robin normal boundary ids=9\"");
@@ -341,6 +370,26 @@ main()
           << output;
   deallog << "unknown option: exit status "
           << run_sarcomere("--frobnicate", output) << std::endl;
+
+  // A load that is NaN between the times the scene check samples: the
+  // steps that meet it fail (a NaN residual is never converged), the run
+  // ends with an error, and no non-finite number reaches statistics.csv.
+  run_case("pressure NaN between the sampled times",
+           good_scene,
+           "--quiet --set Output/Directory=nan_load "
+           "--set \"Boundary conditions/Pressure=0.01*t + "
+           "0*sqrt(abs(t-0.5503)-0.0002)\" "
+           "--set \"Time/Time step=0.0005\" --set \"Time/End time=0.6\"");
+  {
+    const std::string rows = read_file("nan_load/statistics.csv");
+    deallog << "statistics.csv rows up to the NaN load, none of them "
+               "non-finite: "
+            << (rows.size() > 0 && rows.find("nan") == std::string::npos &&
+                    rows.find("inf") == std::string::npos ?
+                  "yes" :
+                  "NO")
+            << std::endl;
+  }
 
   deallog << "earlier statistics.csv intact: "
           << (std::filesystem::file_size("results/statistics.csv") ==

@@ -2,7 +2,7 @@
 // against central finite differences on the human-sized ellipsoid, at a
 // random deformed state with a cavity pressure:
 // - dV/du . d against (V(u + h d) - V(u - h d)) / 2h,
-// - g = dR/dp_cav against (R(p + h) - R(p - h)) / 2h,
+// - g = dR/dp_cav = -dV/du against (R(p + h) - R(p - h)) / 2h,
 // - the Jacobian (cavity pressure and spring-dashpot supports included)
 //   against differences of the residual,
 // and V(0) against the exact volume of the cavity of the ellipsoid.
@@ -35,9 +35,9 @@ main()
     " set Robin normal stiffness = 1e6\n set Robin normal damping = 5e3\n"
     " set Robin boundary ids = 0\n set Robin stiffness = 1e5\n"
     " set Robin damping = 5e3\nend\n"
+    "subsection Cavities\n set Boundary ids = lv: 1\n"
+    " set Base points = lv: 0, 0, 0.010\nend\n"
     "subsection Circulation\n set Model = windkessel\nend\n"
-    "subsection Postprocessing\n set Cavity boundary ids = 1\n"
-    " set Cavity base point = 0, 0, 0.010\nend\n"
     "subsection Output\n set Print timing = false\nend\n");
   Scene scene;
   scene.read("scene.prm", {});
@@ -52,9 +52,10 @@ main()
       M_PI * rs * rs * ((h + rl) - (h * h * h + rl * rl * rl) / (3 * rl * rl));
     VectorType zero = solid.get_solution(), r;
     solid.assemble(zero, 0.001, &r, nullptr);
-    deallog << "V(0) = " << assembler.cavity_volume() * 1e6 << " mL, exact "
+    deallog << "V(0) = " << assembler.cavity_volumes()[0] * 1e6 << " mL, exact "
             << exact * 1e6 << " mL, relative error "
-            << std::abs(assembler.cavity_volume() - exact) / exact << std::endl;
+            << std::abs(assembler.cavity_volumes()[0] - exact) / exact
+            << std::endl;
   }
 
   // A deformed state (displacements up to 0.5 mm) and a direction.
@@ -68,12 +69,13 @@ main()
     value = 1e-3 * uniform(rng);
 
   const double p = 2000, t = 0.001;
-  assembler.set_cavity_pressure(p);
+  assembler.set_cavity_pressures({p});
   VectorType residual;
   solid.assemble(u, t, &residual, &solid.get_system_matrix());
-  const VectorType gradient = assembler.cavity_volume_gradient();
-  const VectorType load     = assembler.cavity_load();
-  VectorType       Kd       = u;
+  const VectorType gradient = assembler.cavity_volume_gradients()[0];
+  VectorType       load     = gradient; // g = dR/dp_cav = -dV/du
+  load *= -1.;
+  VectorType Kd = u;
   solid.get_system_matrix().vmult(Kd, direction);
 
   const double h    = 1e-7;
@@ -95,9 +97,9 @@ main()
         a.add(scale * h_V, direction);
         b.add(-scale * h_V, direction);
         solid.assemble(a, t, &r, nullptr);
-        const double V_a = assembler.cavity_volume();
+        const double V_a = assembler.cavity_volumes()[0];
         solid.assemble(b, t, &r, nullptr);
-        const double V_b = assembler.cavity_volume();
+        const double V_b = assembler.cavity_volumes()[0];
         const double dV  = gradient * direction;
         const double error =
           std::abs((V_a - V_b) / (2 * scale * h_V) - dV) / std::abs(dV);
@@ -126,12 +128,12 @@ main()
     VectorType   a = u, b = u, R_a, R_b, R0_a, R0_b, K0d = u;
     a.add(h_p, direction);
     b.add(-h_p, direction);
-    assembler.set_cavity_pressure(0);
+    assembler.set_cavity_pressures({0});
     solid.assemble(u, t, &residual, &solid.get_system_matrix());
     solid.get_system_matrix().vmult(K0d, direction);
     solid.assemble(a, t, &R0_a, nullptr);
     solid.assemble(b, t, &R0_b, nullptr);
-    assembler.set_cavity_pressure(p);
+    assembler.set_cavity_pressures({p});
     solid.assemble(a, t, &R_a, nullptr);
     solid.assemble(b, t, &R_b, nullptr);
     VectorType pressure_part = Kd;
@@ -148,9 +150,9 @@ main()
   }
 
   const double dp = 1e-2;
-  assembler.set_cavity_pressure(p + dp);
+  assembler.set_cavity_pressures({p + dp});
   solid.assemble(u, t, &r_plus, nullptr);
-  assembler.set_cavity_pressure(p - dp);
+  assembler.set_cavity_pressures({p - dp});
   solid.assemble(u, t, &r_minus, nullptr);
   VectorType g_fd = r_plus;
   g_fd -= r_minus;

@@ -53,9 +53,15 @@ subsection Boundary conditions
   set Robin stiffness           = 1e5
   set Robin damping             = 5e3
 end
+subsection Cavities
+  set Boundary ids = lv: 1
+  set Base points  = lv: 0, 0, 0.010
+end
 subsection Circulation
-  set Model           = windkessel
-  set Atrial pressure = 1000 * min(t / 0.05, 1)
+  set Model = windkessel
+  subsection windkessel
+    set Atrial pressure = 1000 * min(t / 0.05, 1)
+  end
 end
 subsection Nonlinear solver
   set Predictor = extrapolation
@@ -68,10 +74,6 @@ subsection Output
   set Directory    = run
   set Write VTU    = false
   set Print timing = false
-end
-subsection Postprocessing
-  set Cavity boundary ids = 1
-  set Cavity base point   = 0, 0, 0.010
 end
 )";
 

@@ -40,6 +40,7 @@ check(const std::string &name, const std::string &settings)
   for (auto &&value : solid.get_solution())
     value = uniform(rng);
   solid.get_zero_constraints().set_zero(solid.get_solution());
+  solid.solution_changed();
   const NewtonReport report = solid.solve_time_step(1.0);
 
   Tensor<2, 3> F0_minus_I;

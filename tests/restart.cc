@@ -1,5 +1,6 @@
 // Checkpoint and restart: a run resumed from a checkpoint writes the same
-// statistics.csv, digit for digit, as a run that was never interrupted, after
+// statistics.csv, digit for digit, as a run that was never interrupted and
+// wrote no checkpoints (checkpoints do not change the run), after
 // a kill -9 at an arbitrary moment and after a run that ended early; a kill
 // during output leaves solution.pvd and every VTU file it names complete;
 // a second run into the same folder is refused while the first one runs, and
@@ -66,9 +67,11 @@ int
 main()
 {
   LogInitializer log;
-  shell(run("full", "--set \"Output/Write VTU=false\""));
+  shell(run("full",
+            "--set \"Output/Write VTU=false\" "
+            "--set \"Output/Checkpoint interval=0\""));
   const std::string full = read_file("full/statistics.csv");
-  deallog << "uninterrupted run: "
+  deallog << "uninterrupted run without checkpoints: "
           << std::count(full.begin(), full.end(), '\n') - 1 << " rows"
           << std::endl;
 
@@ -203,7 +206,7 @@ main()
                                   "/tests/heartbeat_segment.prm "
                                   "--set \"Output/Checkpoint interval=10\" "
                                   "--set Output/Directory=";
-    shell(heartbeat + "heartbeat_full");
+    shell(heartbeat + "heartbeat_full --set \"Output/Checkpoint interval=0\"");
     kill_when(heartbeat + "heartbeat_killed",
               "heartbeat_killed/checkpoint-00060.bin");
     const int         status = shell(heartbeat + "heartbeat_killed --resume");

@@ -36,6 +36,8 @@ struct LogInitializer
     : mpi(with_mpi ? std::make_unique<MPIInitializer>() : nullptr)
     , file("output")
   {
+    // As in the program: a failed assertion (Debug) throws.
+    deal_II_exceptions::disable_abort_on_exception();
     deallog.precision(digits);
     deallog.attach(file, /*print_job_id=*/false);
     deallog.depth_console(0);

@@ -3,13 +3,13 @@
 #ifndef sarcomere_scene_h
 #define sarcomere_scene_h
 
-#include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 
 #include <sarcomere/activation/activation.h>
 #include <sarcomere/active_laws/active_law.h>
 #include <sarcomere/boundary_conditions/boundary_conditions.h>
-#include <sarcomere/circulation/circulation.h>
+#include <sarcomere/cavities/cavity.h>
+#include <sarcomere/couplings/coupling.h>
 #include <sarcomere/fibres/fibres.h>
 #include <sarcomere/materials/material.h>
 #include <sarcomere/mesh/mesh.h>
@@ -32,15 +32,19 @@ namespace sarcomere
     Material                materials;
     FibreParameters         fibres;
     std::string             active_law_name;
-    // The law object; the solver sets its step (ActiveLaw::set_step).
-    std::unique_ptr<ActiveLaw>  active_law;
-    ActivationParameters        activation;
-    BoundaryConditionParameters boundary_conditions;
-    CirculationParameters       circulation;
-    TimeParameters              time;
-    NonlinearSolverParameters   nonlinear_solver;
-    LinearSolverParameters      linear_solver;
-    OutputParameters            output;
+    // The law, immutable once parsed (laws keep no clock).
+    std::unique_ptr<const ActiveLaw> active_law;
+    ActivationParameters             activation;
+    BoundaryConditionParameters      boundary_conditions;
+    std::vector<Cavity>              cavities;
+    // Circulation/Model: the parsed coupling of the cavities (nullptr for
+    // none); each solver runs a copy of it (Coupling::clone).
+    std::string                     coupling_name;
+    std::unique_ptr<const Coupling> coupling;
+    TimeParameters                  time;
+    NonlinearSolverParameters       nonlinear_solver;
+    LinearSolverParameters          linear_solver;
+    OutputParameters                output;
 
     Scene()              = default;
     Scene(const Scene &) = delete; // KINSOL's entries point into this object

@@ -1,4 +1,5 @@
 #include <sarcomere/active_laws/bcs_active_law.h>
+#include <sarcomere/base/step_failure.h>
 #include <sarcomere/utilities/input.h>
 
 #include <cmath>
@@ -154,29 +155,30 @@ namespace sarcomere
     from_state(law->initial_state(stiffness, tension, 0.), state);
   }
 
-  void
-  BCSActiveLaw::set_step(const double t_old_, const double t_new_)
-  {
-    t_old = t_old_;
-    t_new = t_new_;
-  }
-
   ActiveStress
   BCSActiveLaw::stress(const ActivePoint         &point,
                        const std::vector<double> &state,
                        const double               fibre_strain,
+                       const StepInfo            &step,
                        std::vector<double>       *trial) const
   {
     // The law holds at all times, before the first depolarisation too
     // (u = -krs there); it is continuous in Td.
-    const BCSResponse response =
-      law->update(to_state(state),
-                  fibre_strain,
-                  t_old,
-                  t_new,
-                  BCSActivation{point.depolarization_time,
-                                point.action_potential_duration,
-                                point.heart_period});
+    BCSResponse response;
+    try
+      {
+        response = law->update(to_state(state),
+                               fibre_strain,
+                               step.t_old,
+                               step.t_new,
+                               BCSActivation{point.depolarization_time,
+                                             point.action_potential_duration,
+                                             point.heart_period});
+      }
+    catch (const ExcBCSLocalSolveFailed &exc)
+      {
+        throw StepFailure(error_message(exc));
+      }
     if (trial)
       from_state(response.state, *trial);
     return {response.stress, response.dstress_dstrain};

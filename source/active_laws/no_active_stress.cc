@@ -20,6 +20,7 @@ namespace sarcomere
       stress(const ActivePoint &,
              const std::vector<double> &,
              const double,
+             const StepInfo &,
              std::vector<double> *) const override
       {
         return {};

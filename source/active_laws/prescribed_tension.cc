@@ -4,6 +4,7 @@
 
 #include <sarcomere/active_laws/active_law.h>
 #include <sarcomere/utilities/input.h>
+#include <sarcomere/utilities/space_time_function.h>
 
 namespace sarcomere
 {
@@ -24,28 +25,19 @@ namespace sarcomere
       void
       parse_parameters(ParameterHandler &prm) override
       {
-        tension =
-          make_function_parser<3>(prm.get("Tension"), 1, "x,y,z,t", "Tension");
-        tension_at_time =
-          make_function_parser<3>(prm.get("Tension"), 1, "x,y,z,t", "Tension");
+        expression = prm.get("Tension");
+        tension = std::make_unique<SpaceTimeFunction>(expression, 1, "Tension");
       }
 
       void
       check_inputs(const std::vector<Point<3>> &points,
                    const std::vector<double>   &times) const override
       {
-        check_finite(*tension,
-                     points,
-                     times,
-                     "Active law/prescribed tension/Tension");
-      }
-
-      // The parser's time is set here, once per step, and never during the
-      // parallel assembly.
-      void
-      set_step(const double, const double t_new) override
-      {
-        tension->set_time(t_new);
+        check_finite(
+          *make_function_parser<3>(expression, 1, "x,y,z,t", "Tension"),
+          points,
+          times,
+          "Active law/prescribed tension/Tension");
       }
 
       bool
@@ -54,27 +46,26 @@ namespace sarcomere
         return true;
       }
 
-      // A parser of its own: the assembly's parser keeps the step's time.
       double
       prescribed_tension(const ActivePoint &point,
                          const double       t) const override
       {
-        tension_at_time->set_time(t);
-        return tension_at_time->value(point.position);
+        return tension->value(point.position, t);
       }
 
       ActiveStress
       stress(const ActivePoint &point,
              const std::vector<double> &,
              const double,
+             const StepInfo &step,
              std::vector<double> *) const override
       {
-        return {tension->value(point.position), 0.};
+        return {tension->value(point.position, step.t_new), 0.};
       }
 
     private:
-      std::unique_ptr<FunctionParser<3>> tension;
-      std::unique_ptr<FunctionParser<3>> tension_at_time;
+      std::string                        expression;
+      std::unique_ptr<SpaceTimeFunction> tension;
     };
   } // namespace
 } // namespace sarcomere

@@ -49,13 +49,6 @@ namespace sarcomere
         return true;
       }
 
-      // The stress is evaluated at the end of the step.
-      void
-      set_step(const double, const double t_new) override
-      {
-        time = t_new;
-      }
-
       bool
       prescribes_tension() const override
       {
@@ -72,19 +65,20 @@ namespace sarcomere
 
       // No state and no dependence on the strain: sigma1D is a function of
       // the time since depolarisation only.
+      // The stress is evaluated at the end of the step.
       ActiveStress
       stress(const ActivePoint &point,
              const std::vector<double> &,
              const double,
+             const StepInfo &step,
              std::vector<double> *) const override
       {
-        return {prescribed_tension(point, time), 0.};
+        return {prescribed_tension(point, step.t_new), 0.};
       }
 
     private:
       double peak_tension = 1;
       double time_to_peak = 0.1;
-      double time         = 0; // t_new of the current step
     };
   } // namespace
 } // namespace sarcomere

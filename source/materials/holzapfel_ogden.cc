@@ -10,6 +10,7 @@
 // vanish at I4 = 1, so W is C1 there; the second derivative jumps by a_i.
 #include <deal.II/base/exceptions.h>
 
+#include <sarcomere/base/step_failure.h>
 #include <sarcomere/materials/material.h>
 
 #include <cmath>
@@ -30,14 +31,15 @@ namespace sarcomere
     checked_exp(const Number &x, const char *exponent)
     {
       const double value = Sacado::ScalarValue<Number>::eval(x);
-      AssertThrow(value <= 500., ExcMessage([&] {
-                    std::ostringstream message;
-                    message << "Materials/Holzapfel-Ogden: the exponent "
-                            << exponent << " = " << value
-                            << " exceeds 500: the strain is far outside "
-                               "the range of the law.";
-                    return message.str();
-                  }()));
+      if (!(value <= 500.))
+        {
+          std::ostringstream message;
+          message << "Materials/Holzapfel-Ogden: the exponent " << exponent
+                  << " = " << value
+                  << " exceeds 500: the strain is far outside the range of "
+                     "the law.";
+          throw StepFailure(message.str());
+        }
       return std::exp(x);
     }
 

@@ -1,6 +1,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/template_constraints.h>
 
+#include <sarcomere/base/step_failure.h>
 #include <sarcomere/materials/stress_response.h>
 
 #include <type_traits>
@@ -191,9 +192,8 @@ namespace sarcomere
                    const bool           tangent,
                    StressResponse      &response)
   {
-    AssertThrow(determinant(F) > 0,
-                ExcMessage("Inverted element: det F <= 0 at a quadrature "
-                           "point."));
+    if (!(determinant(F) > 0))
+      throw StepFailure("Inverted element: det F <= 0 at a quadrature point.");
     if (material.law->has_closed_form())
       material.law->closed_form_response(F, tangent, response);
     else if (tangent)

@@ -75,19 +75,6 @@ namespace sarcomere
                         "Labelled reference points whose deformed position "
                         "becomes the statistics.csv columns label:x, label:y, "
                         "label:z, e.g. 'tip: 10, 0.5, 1' [length unit].");
-      prm.declare_entry("Cavity boundary ids",
-                        "",
-                        Patterns::List(Patterns::Integer(0, 255)),
-                        "Boundary ids of the surface around a cavity (e.g. the "
-                        "endocardium, 1): the volume it encloses together "
-                        "with a closing plane becomes the statistics.csv "
-                        "column cavity_volume.");
-      prm.declare_entry("Cavity base point",
-                        "0, 0, 5",
-                        Patterns::List(Patterns::Double(), 3, 3),
-                        "A point on the plane that closes the cavity (the "
-                        "base plane, which must stay planar: fixed base) "
-                        "[length unit].");
     }
     prm.leave_subsection();
   }
@@ -147,13 +134,6 @@ namespace sarcomere
                                  "statistics.csv columns)."));
         points.emplace_back(parts[0], x);
       }
-    cavity_ids.clear();
-    for (const int id : Utilities::string_to_int(
-           Utilities::split_string_list(prm.get("Cavity boundary ids"))))
-      cavity_ids.push_back(id);
-    const auto base = Utilities::string_to_double(
-      Utilities::split_string_list(prm.get("Cavity base point")));
-    cavity_base_point = Point<3>(base[0], base[1], base[2]);
     prm.leave_subsection();
   }
 } // namespace sarcomere

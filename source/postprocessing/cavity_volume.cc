@@ -3,17 +3,16 @@
 
 #include <sarcomere/postprocessing/cavity_volume.h>
 
-#include <algorithm>
-
 namespace sarcomere
 {
-  // V = -1/3 int_Gamma (x - x0) . cof(F) N dA over the cavity surface, whose
-  // outward normal N points into the cavity; the closing plane through x0
-  // adds nothing since (x - x0) . n = 0 on it.
-  double
-  CavityVolume::volume() const
+  std::vector<double>
+  measure_cavity_volumes(const Discretisation      &d,
+                         const VectorType          &u,
+                         const std::vector<Cavity> &cavities)
   {
-    const Discretisation     &d = access.discretisation();
+    std::vector<double> volumes(cavities.size(), 0.);
+    if (cavities.empty())
+      return volumes;
     FEFaceValues<3>           fe_face_values(*d.mapping,
                                    *d.fe,
                                    d.face_quadrature,
@@ -22,32 +21,65 @@ namespace sarcomere
                                      update_quadrature_points);
     const unsigned int        n_q = d.face_quadrature.size();
     std::vector<Tensor<2, 3>> grad_u(n_q);
-    std::vector<Tensor<1, 3>> u(n_q);
-    const auto               &ids    = access.scene().output.cavity_ids;
-    const Point<3>           &x0     = access.scene().output.cavity_base_point;
-    double                    volume = 0;
+    std::vector<Tensor<1, 3>> u_values(n_q);
+    std::vector<unsigned int> component(d.fe->n_dofs_per_cell());
+    for (unsigned int i = 0; i < component.size(); ++i)
+      component[i] = d.fe->system_to_component_index(i).first;
+    const FEValuesExtractors::Vector displacement(first_u_component);
     for (const auto &cell : d.owned_cells())
-      for (const unsigned int f : cell->face_indices())
-        if (cell->face(f)->at_boundary() &&
-            std::find(ids.begin(), ids.end(), cell->face(f)->boundary_id()) !=
-              ids.end())
-          {
-            fe_face_values.reinit(cell, f);
-            fe_face_values[FEValuesExtractors::Vector(0)]
-              .get_function_gradients(access.solution(), grad_u);
-            fe_face_values[FEValuesExtractors::Vector(0)].get_function_values(
-              access.solution(), u);
-            for (unsigned int q = 0; q < n_q; ++q)
-              {
-                const Tensor<2, 3> F = unit_symmetric_tensor<3>() + grad_u[q];
-                const Tensor<1, 3> x =
-                  fe_face_values.quadrature_point(q) + u[q] - x0;
-                volume -= x *
-                          (determinant(F) * transpose(invert(F)) *
-                           fe_face_values.normal_vector(q)) *
-                          fe_face_values.JxW(q) / 3.;
-              }
-          }
-    return Utilities::MPI::sum(volume, d.mpi_communicator);
+      if (cell->at_boundary())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            for (unsigned int k = 0; k < cavities.size(); ++k)
+              if (cavities[k].boundary_ids.count(cell->face(f)->boundary_id()))
+                {
+                  fe_face_values.reinit(cell, f);
+                  fe_face_values[displacement].get_function_gradients(u,
+                                                                      grad_u);
+                  fe_face_values[displacement].get_function_values(u, u_values);
+                  volumes[k] += add_cavity_face(fe_face_values,
+                                                u_values,
+                                                grad_u,
+                                                component,
+                                                cavities[k].base_point);
+                }
+    for (double &volume : volumes)
+      volume = Utilities::MPI::sum(volume, d.mpi_communicator);
+    return volumes;
+  }
+
+  std::vector<StatisticsColumn>
+  CavityStatistics::columns() const
+  {
+    std::vector<StatisticsColumn> columns;
+    const auto                   &cavities = access.scene().cavities;
+    for (unsigned int k = 0; k < cavities.size(); ++k)
+      {
+        if (k < access.cavity_pressures().size())
+          columns.push_back({cavities[k].name + "_pressure",
+                             Quantity::stress,
+                             "pressure of the cavity '" + cavities[k].name +
+                               "' (an unknown of the coupling)"});
+        columns.push_back({cavities[k].name + "_volume",
+                           Quantity::volume,
+                           "volume enclosed by the wall of the cavity '" +
+                             cavities[k].name +
+                             "' (Cavities/Boundary ids) and the plane "
+                             "through its base point, deformed"});
+      }
+    return columns;
+  }
+
+  std::vector<double>
+  CavityStatistics::values() const
+  {
+    std::vector<double> values;
+    for (unsigned int k = 0; k < access.cavity_volumes().size(); ++k)
+      {
+        if (k < access.cavity_pressures().size())
+          values.push_back(access.cavity_pressures()[k]);
+        values.push_back(access.cavity_volumes()[k]);
+      }
+    return values;
   }
 } // namespace sarcomere

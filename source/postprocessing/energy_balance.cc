@@ -6,12 +6,22 @@
 
 namespace sarcomere
 {
-  EnergyBalance::EnergyBalance(const SolverAccess &access,
-                               const Circulation  &circulation)
+  EnergyBalance::EnergyBalance(const SolverAccess &access)
     : Postprocessor(access)
-    , circulation(circulation)
   {
     restart();
+  }
+
+  void
+  EnergyBalance::save(StateMap &state) const
+  {
+    state["energy balance"] = {active_work, pressure_work, dissipation};
+  }
+
+  void
+  EnergyBalance::load(const StateMap &state)
+  {
+    restart(state_entry(state, "energy balance", 3));
   }
 
   void
@@ -123,27 +133,29 @@ namespace sarcomere
       }
     if (previous_solution.size() != u.size())
       previous_solution.reinit(u);
-    previous_solution = u;
-    previous_time     = access.time();
-    previous_pressure = circulation.pressure();
-    previous_volume   = circulation.volume();
+    previous_solution  = u;
+    previous_time      = access.time();
+    previous_pressures = access.cavity_pressures();
+    previous_volumes   = access.cavity_volumes();
     return Utilities::MPI::sum(stored, d.mpi_communicator);
   }
 
   std::vector<double>
   EnergyBalance::values() const
   {
-    const double p0 = previous_pressure, V0 = previous_volume;
-    double       work = 0, dissipated = 0;
-    const bool   step   = access.time() > previous_time;
-    const double stored = evaluate(step, work, dissipated);
+    const std::vector<double> p0 = previous_pressures, V0 = previous_volumes;
+    double                    work = 0, dissipated = 0;
+    const bool                step   = access.time() > previous_time;
+    const double              stored = evaluate(step, work, dissipated);
     if (step)
       {
         const MPI_Comm comm = access.discretisation().mpi_communicator;
         active_work += Utilities::MPI::sum(work, comm);
         dissipation += Utilities::MPI::sum(dissipated, comm);
-        pressure_work -=
-          0.5 * (p0 + circulation.pressure()) * (circulation.volume() - V0);
+        const auto &p = access.cavity_pressures();
+        const auto &V = access.cavity_volumes();
+        for (unsigned int k = 0; k < p.size(); ++k)
+          pressure_work -= 0.5 * (p0[k] + p[k]) * (V[k] - V0[k]);
       }
     return {active_work, pressure_work, dissipation, stored};
   }

@@ -11,10 +11,10 @@ namespace sarcomere
   {
     const Scene &scene = access.scene();
     if (!scene.boundary_conditions.pressure_ids.empty())
-      pressure = make_function_parser<3>(scene.boundary_conditions.pressure,
-                                         1,
-                                         "x,y,z,t",
-                                         "Boundary conditions/Pressure");
+      pressure =
+        std::make_unique<SpaceTimeFunction>(scene.boundary_conditions.pressure,
+                                            1,
+                                            "Boundary conditions/Pressure");
     tension = scene.active_law->prescribes_tension();
   }
 
@@ -46,7 +46,6 @@ namespace sarcomere
     std::vector<double>   result;
     if (pressure)
       {
-        pressure->set_time(t);
         const auto     &ids = access.scene().boundary_conditions.pressure_ids;
         FEFaceValues<3> fe_face_values(*d.mapping,
                                        *d.fe,
@@ -63,7 +62,7 @@ namespace sarcomere
                 for (unsigned int q = 0; q < d.face_quadrature.size(); ++q)
                   {
                     load +=
-                      pressure->value(fe_face_values.quadrature_point(q)) *
+                      pressure->value(fe_face_values.quadrature_point(q), t) *
                       fe_face_values.JxW(q);
                     area += fe_face_values.JxW(q);
                   }

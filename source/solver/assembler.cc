@@ -4,8 +4,10 @@
 // instantiated for Trilinos block vectors in the library.
 #include <deal.II/lac/affine_constraints.templates.h>
 
+#include <sarcomere/base/step_failure.h>
 #include <sarcomere/materials/stress_response.h>
 #include <sarcomere/solver/assembler.h>
+#include <sarcomere/utilities/input.h>
 
 #include <algorithm>
 #include <limits>
@@ -36,7 +38,6 @@ namespace sarcomere
       , face_displacements(face_quadrature.size())
       , face_old_displacements(face_quadrature.size())
       , A_grad(fe.n_dofs_per_cell())
-      , volume_gradient(fe.n_dofs_per_cell())
       , component(fe.n_dofs_per_cell())
     {
       for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
@@ -57,20 +58,16 @@ namespace sarcomere
     std::vector<Tensor<1, 3>> face_displacements;     // u
     std::vector<Tensor<1, 3>> face_old_displacements; // u at t_old
     std::vector<Tensor<2, 3>> A_grad;                 // g_i . A[c_i] JxW
-    std::vector<double>       volume_gradient; // dV/du_i at one face point
-    std::vector<unsigned int> component;       // of each shape function
+    std::vector<unsigned int> component;              // of each shape function
     StressResponse            response;
   };
 
   struct Assembler::CopyData
   {
-    std::string                          failure; // empty if the cell succeeded
-    FullMatrix<double>                   cell_matrix;
+    std::string                          failure; // empty: the cell succeeded
+    bool                                 recoverable = true;
+    CellTerms                            terms; // residual, matrix, cavities
     FullMatrix<double>                   cell_pressure_mass; // int N_i N_j / mu
-    Vector<double>                       cell_residual;
-    double                               cavity_volume = 0;
-    Vector<double>                       cell_cavity_load;     // dR/dp_cav
-    Vector<double>                       cell_volume_gradient; // dV/du
     std::vector<types::global_dof_index> dof_indices;
   };
 
@@ -83,37 +80,21 @@ namespace sarcomere
     , point_history(point_history)
     , active_law(*scene.active_law)
     , timer(timer)
-    , pressure(make_function_parser<3>(scene.boundary_conditions.pressure,
-                                       1,
-                                       "x,y,z,t",
-                                       "Boundary conditions/Pressure"))
+    , cavity_pressures(scene.cavities.size(), 0.)
+    , boundary_terms(make_boundary_terms(scene, cavity_pressures))
+    , volumes(n_coupled_cavities(), 0.)
+    , volume_gradients(n_coupled_cavities())
   {}
 
   void
-  Assembler::set_step(const double t_old, const double t_new)
+  Assembler::set_step(const StepInfo &step, const VectorType &u_old)
   {
-    pressure->set_time(t_new);
-    active_law.set_step(t_old, t_new);
-    time_step = t_new - t_old;
-  }
-
-  void
-  Assembler::set_previous_solution(const VectorType &u)
-  {
-    if (previous.size() != u.size() || !previous.has_ghost_elements())
-      discretisation.reinit_ghosted(previous);
-    previous = u;
-  }
-
-  bool
-  Assembler::cavity_coupled() const
-  {
-    return scene.circulation.enabled;
+    current_step = step;
+    old_solution = &u_old;
   }
 
   // Residual and tangent of one cell (eqs. 1.3 and 4.1):
-  //   R_i = int P : grad N_i dV [+ int (J - 1) N^p_i dV]
-  //         + int p cof(F) N . N_i dA,
+  //   R_i = int P : grad N_i dV [+ int (J - 1) N^p_i dV] + boundary terms,
   // with the derivative of P from the quadrature-point kernels.
   void
   Assembler::local_assemble(
@@ -126,30 +107,28 @@ namespace sarcomere
   {
     const FiniteElement<3> &fe            = *discretisation.fe;
     const unsigned int      dofs_per_cell = fe.n_dofs_per_cell();
-    const bool              mixed         = discretisation.mixed();
     const auto             &component     = scratch.component;
-    copy.cell_residual.reinit(dofs_per_cell);
+    CellTerms              &terms         = copy.terms;
+    terms.residual.reinit(dofs_per_cell);
     if (tangent)
-      copy.cell_matrix.reinit(dofs_per_cell, dofs_per_cell);
+      terms.matrix.reinit(dofs_per_cell, dofs_per_cell);
+    terms.cavity_volumes.assign(n_coupled_cavities(), 0.);
+    terms.cavity_gradients.resize(n_coupled_cavities());
+    for (Vector<double> &gradient : terms.cavity_gradients)
+      gradient.reinit(0);
     if (pressure_mass)
       copy.cell_pressure_mass.reinit(dofs_per_cell, dofs_per_cell);
     copy.dof_indices.resize(dofs_per_cell);
     cell->get_dof_indices(copy.dof_indices);
-    copy.cavity_volume = 0;
-    if (tangent && cavity_coupled())
-      {
-        copy.cell_cavity_load.reinit(dofs_per_cell);
-        copy.cell_volume_gradient.reinit(dofs_per_cell);
-      }
 
-    const FEValuesExtractors::Vector displacement(0);
-    const FEValuesExtractors::Scalar pressure_field(3);
+    const FEValuesExtractors::Vector displacement(first_u_component);
+    const FEValuesExtractors::Scalar pressure_field(p_component);
 
     FEValues<3> &fe_values = scratch.fe_values;
     fe_values.reinit(cell);
     fe_values[displacement].get_function_gradients(
       u, scratch.displacement_gradients);
-    if (mixed)
+    if (discretisation.mixed())
       fe_values[pressure_field].get_function_values(u, scratch.pressure_values);
 
     PointHistory *const *points   = point_history.cell_points(cell);
@@ -170,6 +149,7 @@ namespace sarcomere
         const ActiveStress active = active_law.stress(point.active,
                                                       point.state,
                                                       fibre_strain(F, fibre),
+                                                      current_step,
                                                       nullptr);
         add_active_fibre_stress(
           F, fibre, active.stress, active.dstress_dstrain, tangent, response);
@@ -178,11 +158,11 @@ namespace sarcomere
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
           {
             const unsigned int c_i = component[i];
-            if (c_i < 3)
-              copy.cell_residual(i) +=
+            if (is_displacement(c_i))
+              terms.residual(i) +=
                 (response.P[c_i] * fe_values.shape_grad(i, q)) * JxW;
             else
-              copy.cell_residual(i) +=
+              terms.residual(i) +=
                 response.constraint * fe_values.shape_value(i, q) * JxW;
           }
         if (!tangent)
@@ -199,9 +179,9 @@ namespace sarcomere
             const double weight =
               JxW / std::max(std::abs(mu), std::numeric_limits<double>::min());
             for (unsigned int i = 0; i < dofs_per_cell; ++i)
-              if (component[i] == 3)
+              if (component[i] == p_component)
                 for (unsigned int j = 0; j < dofs_per_cell; ++j)
-                  if (component[j] == 3)
+                  if (component[j] == p_component)
                     copy.cell_pressure_mass(i, j) +=
                       fe_values.shape_value(i, q) *
                       fe_values.shape_value(j, q) * weight;
@@ -210,7 +190,7 @@ namespace sarcomere
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
           {
             const unsigned int c_i = component[i];
-            if (c_i < 3)
+            if (is_displacement(c_i))
               {
                 const Tensor<1, 3> g_i = fe_values.shape_grad(i, q);
                 for (unsigned int k = 0; k < 3; ++k)
@@ -229,254 +209,63 @@ namespace sarcomere
             for (unsigned int j = 0; j < dofs_per_cell; ++j)
               {
                 const unsigned int c_j = component[j];
-                if (c_i < 3 && c_j < 3)
-                  copy.cell_matrix(i, j) +=
+                if (is_displacement(c_i) && is_displacement(c_j))
+                  terms.matrix(i, j) +=
                     A_grad[i][c_j] * fe_values.shape_grad(j, q);
-                else if (c_i < 3)
-                  copy.cell_matrix(i, j) +=
+                else if (is_displacement(c_i))
+                  terms.matrix(i, j) +=
                     (response.dP_dp[c_i] * fe_values.shape_grad(i, q)) *
                     fe_values.shape_value(j, q) * JxW;
-                else if (c_j < 3)
-                  copy.cell_matrix(i, j) +=
+                else if (is_displacement(c_j))
+                  terms.matrix(i, j) +=
                     (response.dP_dp[c_j] * fe_values.shape_grad(j, q)) *
                     fe_values.shape_value(i, q) * JxW;
               }
           }
       }
+    if (cell->at_boundary())
+      add_boundary_terms(cell, scratch, copy, u, tangent);
+  }
 
-    // Boundary terms: the follower pressure of Boundary conditions/Pressure,
-    // the cavity pressure of the circulation, spring-dashpot supports.
-    if (!cell->at_boundary())
-      return;
-    const auto &bc         = scene.boundary_conditions;
-    const auto &cavity_ids = scene.output.cavity_ids;
-    const bool  coupled    = cavity_coupled();
+  // Every boundary term on every boundary face it acts on.
+  void
+  Assembler::add_boundary_terms(
+    const typename DoFHandler<3>::active_cell_iterator &cell,
+    ScratchData                                        &scratch,
+    CopyData                                           &copy,
+    const VectorType                                   &u,
+    const bool                                          tangent) const
+  {
+    const FEValuesExtractors::Vector displacement(first_u_component);
     for (const unsigned int f : cell->face_indices())
       {
         if (!cell->face(f)->at_boundary())
           continue;
         const types::boundary_id id     = cell->face(f)->boundary_id();
-        const bool               loaded = bc.pressure_ids.count(id) != 0;
-        const bool               cavity =
-          coupled && std::find(cavity_ids.begin(), cavity_ids.end(), id) !=
-                       cavity_ids.end();
-        const bool robin_normal = bc.robin_normal_ids.count(id) != 0;
-        const bool robin        = bc.robin_ids.count(id) != 0;
-        if (!loaded && !cavity && !robin_normal && !robin)
+        bool                     acting = false;
+        for (const auto &term : boundary_terms)
+          acting = acting || term->acts_on(id);
+        if (!acting)
           continue;
         FEFaceValues<3> &fe_face_values = scratch.fe_face_values;
         fe_face_values.reinit(cell, f);
-        if (loaded || cavity)
-          fe_face_values[displacement].get_function_gradients(
-            u, scratch.face_displacement_gradients);
-        if (loaded)
-          add_follower_pressure(fe_face_values, scratch, copy, tangent);
-        if (cavity)
-          add_cavity_pressure(fe_face_values, scratch, copy, u, tangent);
-        if (robin_normal)
-          add_spring_dashpot(fe_face_values,
-                             scratch,
-                             copy,
-                             u,
-                             bc.robin_normal_stiffness,
-                             bc.robin_normal_damping,
-                             true,
-                             tangent);
-        if (robin)
-          add_spring_dashpot(fe_face_values,
-                             scratch,
-                             copy,
-                             u,
-                             bc.robin_stiffness,
-                             bc.robin_damping,
-                             false,
-                             tangent);
-      }
-  }
-
-  // The follower pressure p(x, t) of Boundary conditions/Pressure (eq. 4.1):
-  //   R_i += int p cof(F) N . N_i dA.
-  void
-  Assembler::add_follower_pressure(const FEFaceValues<3> &fe_face_values,
-                                   ScratchData           &scratch,
-                                   CopyData              &copy,
-                                   const bool             tangent) const
-  {
-    const auto        &component     = scratch.component;
-    const unsigned int dofs_per_cell = component.size();
-    for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
-      {
-        const Tensor<2, 3> F =
-          unit_symmetric_tensor<3>() + scratch.face_displacement_gradients[q];
-        const FollowerPressureResponse load =
-          follower_pressure(pressure->value(fe_face_values.quadrature_point(q)),
-                            F,
-                            fe_face_values.normal_vector(q),
-                            tangent);
-        const double JxW = fe_face_values.JxW(q);
-        for (unsigned int i = 0; i < dofs_per_cell; ++i)
-          {
-            const unsigned int c_i = component[i];
-            if (c_i >= 3)
-              continue;
-            const double N_i = fe_face_values.shape_value(i, q) * JxW;
-            copy.cell_residual(i) += load.traction[c_i] * N_i;
-            if (tangent)
-              for (unsigned int j = 0; j < dofs_per_cell; ++j)
-                if (component[j] < 3)
-                  copy.cell_matrix(i, j) +=
-                    (load.dtraction_dF[c_i][component[j]] *
-                     fe_face_values.shape_grad(j, q)) *
-                    N_i;
-          }
-      }
-  }
-
-  // The cavity pressure p_cav as the Lagrange multiplier of the cavity
-  // volume (eqs. 4.5-4.7): the energy -p_cav (V(u) - V_target) gives
-  //   R_i += -p_cav dV/du_i,  g_i = dR_i/dp_cav = -dV/du_i,
-  //   dR_i/du_j += -p_cav d2V/du_i du_j,
-  // with the volume closed by the base plane through x0,
-  //   V = -1/3 int (x - x0) . T dA,   T = cof(F) N,
-  //   dV/du_i = -1/3 int [T . phi_i + (x - x0) . DT[grad phi_i]] dA,
-  //   d2V/du_i du_j = -1/3 int [DT[grad phi_j] . phi_i + DT[grad phi_i] .
-  //                   phi_j + (x - x0) . (e_ci x e_cj) N . (grad N_i x
-  //                   grad N_j)] dA,
-  // where phi_i = N_i e_ci and the last term is D2T (cof(F) is quadratic in
-  // F). On a closed surface -dV/du is the follower pressure load; here it
-  // also carries the pressure on the closing plane to the base ring, which
-  // keeps the pressure's work equal to -p dV (the energy balance).
-  void
-  Assembler::add_cavity_pressure(const FEFaceValues<3> &fe_face_values,
-                                 ScratchData           &scratch,
-                                 CopyData              &copy,
-                                 const VectorType      &u,
-                                 const bool             tangent) const
-  {
-    const auto        &component     = scratch.component;
-    const unsigned int dofs_per_cell = component.size();
-    const Point<3>    &x0            = scene.output.cavity_base_point;
-    fe_face_values[FEValuesExtractors::Vector(0)].get_function_values(
-      u, scratch.face_displacements);
-    auto &volume_gradient = scratch.volume_gradient;
-    for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
-      {
-        const Tensor<2, 3> F =
-          unit_symmetric_tensor<3>() + scratch.face_displacement_gradients[q];
-        // T = cof(F) N and its derivative dT_a/dF_kK, for a unit pressure.
-        const FollowerPressureResponse T =
-          follower_pressure(1., F, fe_face_values.normal_vector(q), true);
-        const Tensor<1, 3> x = fe_face_values.quadrature_point(q) +
-                               scratch.face_displacements[q] - x0;
-        const double JxW = fe_face_values.JxW(q);
-        copy.cavity_volume -= x * T.traction * JxW / 3.;
-        for (unsigned int i = 0; i < dofs_per_cell; ++i)
-          {
-            const unsigned int c_i = component[i];
-            volume_gradient[i]     = 0;
-            if (c_i >= 3)
-              continue;
-            // x . DT[e_ci (x) grad N_i] = (sum_a x_a dT_a/dF_ci.) . grad N_i
-            Tensor<1, 3> x_dT;
-            for (unsigned int a = 0; a < 3; ++a)
-              x_dT += x[a] * T.dtraction_dF[a][c_i];
-            volume_gradient[i] =
-              -(T.traction[c_i] * fe_face_values.shape_value(i, q) +
-                x_dT * fe_face_values.shape_grad(i, q)) *
-              JxW / 3.;
-            copy.cell_residual(i) -= cavity_pressure * volume_gradient[i];
-            if (tangent)
-              {
-                copy.cell_volume_gradient(i) += volume_gradient[i];
-                copy.cell_cavity_load(i) -= volume_gradient[i];
-              }
-          }
-        if (!tangent || cavity_pressure == 0)
-          continue;
-        const Tensor<1, 3> &N = fe_face_values.normal_vector(q);
-        for (unsigned int i = 0; i < dofs_per_cell; ++i)
-          {
-            const unsigned int c_i = component[i];
-            if (c_i >= 3)
-              continue;
-            const Tensor<1, 3> &grad_i = fe_face_values.shape_grad(i, q);
-            const double        N_i    = fe_face_values.shape_value(i, q);
-            for (unsigned int j = 0; j < dofs_per_cell; ++j)
-              {
-                const unsigned int c_j = component[j];
-                if (c_j >= 3)
-                  continue;
-                const Tensor<1, 3> &grad_j = fe_face_values.shape_grad(j, q);
-                const double        N_j    = fe_face_values.shape_value(j, q);
-                // x . (e_ci x e_cj) = epsilon_{a ci cj} x_a
-                const unsigned int a = 3 - c_i - c_j;
-                const double       x_cross =
-                  c_i == c_j ? 0. : ((c_j == (c_i + 1) % 3) ? 1. : -1.) * x[a];
-                const double d2V =
-                  -((T.dtraction_dF[c_i][c_j] * grad_j) * N_i +
-                    (T.dtraction_dF[c_j][c_i] * grad_i) * N_j +
-                    x_cross * (N * cross_product_3d(grad_i, grad_j))) *
-                  JxW / 3.;
-                copy.cell_matrix(i, j) -= cavity_pressure * d2V;
-              }
-          }
-      }
-  }
-
-  // A spring-dashpot support (eq. 4.4) with the velocity (u - u_old)/dt of
-  // the step: the traction per reference area is
-  //   t = -(k u.N + c v.N) N  (normal only)  or  t = -(k u + c v),
-  // so R_i += int (k u + c v)[.N N] . N_i dA, linear in u.
-  void
-  Assembler::add_spring_dashpot(const FEFaceValues<3> &fe_face_values,
-                                ScratchData           &scratch,
-                                CopyData              &copy,
-                                const VectorType      &u,
-                                const double           stiffness,
-                                const double           damping,
-                                const bool             normal_only,
-                                const bool             tangent) const
-  {
-    const auto                      &component     = scratch.component;
-    const unsigned int               dofs_per_cell = component.size();
-    const FEValuesExtractors::Vector displacement(0);
-    fe_face_values[displacement].get_function_values(
-      u, scratch.face_displacements);
-    const double viscous = time_step > 0 ? damping / time_step : 0.;
-    if (viscous != 0)
-      fe_face_values[displacement].get_function_values(
-        previous, scratch.face_old_displacements);
-    for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
-      {
-        const Tensor<1, 3> &N = fe_face_values.normal_vector(q);
-        Tensor<1, 3>        t = stiffness * scratch.face_displacements[q];
-        if (viscous != 0)
-          t += viscous * (scratch.face_displacements[q] -
-                          scratch.face_old_displacements[q]);
-        if (normal_only)
-          t = (t * N) * N;
-        const double JxW = fe_face_values.JxW(q);
-        for (unsigned int i = 0; i < dofs_per_cell; ++i)
-          {
-            const unsigned int c_i = component[i];
-            if (c_i >= 3)
-              continue;
-            const double N_i = fe_face_values.shape_value(i, q) * JxW;
-            copy.cell_residual(i) += t[c_i] * N_i;
-            if (!tangent)
-              continue;
-            for (unsigned int j = 0; j < dofs_per_cell; ++j)
-              {
-                const unsigned int c_j = component[j];
-                if (c_j >= 3)
-                  continue;
-                const double coupling =
-                  normal_only ? N[c_i] * N[c_j] : (c_i == c_j ? 1. : 0.);
-                copy.cell_matrix(i, j) += (stiffness + viscous) * coupling *
-                                          fe_face_values.shape_value(j, q) *
-                                          N_i;
-              }
-          }
+        fe_face_values[displacement].get_function_values(
+          u, scratch.face_displacements);
+        fe_face_values[displacement].get_function_gradients(
+          u, scratch.face_displacement_gradients);
+        if (old_solution != nullptr)
+          fe_face_values[displacement].get_function_values(
+            *old_solution, scratch.face_old_displacements);
+        const FaceData face{fe_face_values,
+                            scratch.face_displacements,
+                            scratch.face_displacement_gradients,
+                            scratch.face_old_displacements,
+                            scratch.component,
+                            current_step,
+                            tangent};
+        for (const auto &term : boundary_terms)
+          if (term->acts_on(id))
+            term->add(face, copy.terms);
       }
   }
 
@@ -500,17 +289,17 @@ namespace sarcomere
     if (pressure_mass)
       *pressure_mass = 0;
 
-    const bool tangent = matrix != nullptr || lift_constraints;
-    const bool mass    = matrix != nullptr && pressure_mass != nullptr;
-    const bool borders = matrix != nullptr && cavity_coupled();
-    double     volume  = 0;
+    const bool          tangent = matrix != nullptr || lift_constraints;
+    const bool          mass    = matrix != nullptr && pressure_mass != nullptr;
+    const unsigned int  k       = n_coupled_cavities();
+    const bool          borders = matrix != nullptr && k > 0;
+    std::vector<double> cavity_volume(k, 0.);
     if (borders)
-      {
-        discretisation.reinit_owned(cavity_load_vector);
-        discretisation.reinit_owned(volume_gradient_vector);
-      }
+      for (VectorType &gradient : volume_gradients)
+        discretisation.reinit_owned(gradient);
     const auto  n_u = discretisation.dofs_per_block[0];
     std::string failure;
+    bool        recoverable = true;
     WorkStream::run(
       discretisation.owned_cells(),
       [&](const typename DoFHandler<3>::active_cell_iterator &cell,
@@ -523,40 +312,46 @@ namespace sarcomere
           {
             local_assemble(cell, scratch, copy, ghosted, tangent, mass);
           }
+        catch (const StepFailure &exc)
+          {
+            copy.failure     = exc.what();
+            copy.recoverable = true;
+          }
         catch (const std::exception &exc)
           {
-            copy.failure = error_message(exc);
+            copy.failure     = error_message(exc);
+            copy.recoverable = false;
           }
       },
       [&](const CopyData &copy) {
         if (!copy.failure.empty())
           {
-            failure = copy.failure;
+            if (failure.empty() || (recoverable && !copy.recoverable))
+              {
+                failure     = copy.failure;
+                recoverable = copy.recoverable;
+              }
             return;
           }
-        volume += copy.cavity_volume;
-        if (borders && copy.cell_cavity_load.size() != 0)
+        const CellTerms &terms = copy.terms;
+        for (unsigned int c = 0; c < k; ++c)
           {
-            constraints.distribute_local_to_global(copy.cell_cavity_load,
-                                                   copy.dof_indices,
-                                                   cavity_load_vector);
-            constraints.distribute_local_to_global(copy.cell_volume_gradient,
-                                                   copy.dof_indices,
-                                                   volume_gradient_vector);
+            cavity_volume[c] += terms.cavity_volumes[c];
+            if (borders && terms.cavity_gradients[c].size() != 0)
+              constraints.distribute_local_to_global(terms.cavity_gradients[c],
+                                                     copy.dof_indices,
+                                                     volume_gradients[c]);
           }
         if (matrix)
-          constraints.distribute_local_to_global(copy.cell_matrix,
-                                                 copy.cell_residual,
-                                                 copy.dof_indices,
-                                                 *matrix,
-                                                 rhs);
+          constraints.distribute_local_to_global(
+            terms.matrix, terms.residual, copy.dof_indices, *matrix, rhs);
         else if (lift_constraints)
-          constraints.distribute_local_to_global(copy.cell_residual,
+          constraints.distribute_local_to_global(terms.residual,
                                                  copy.dof_indices,
                                                  rhs,
-                                                 copy.cell_matrix);
+                                                 terms.matrix);
         else
-          constraints.distribute_local_to_global(copy.cell_residual,
+          constraints.distribute_local_to_global(terms.residual,
                                                  copy.dof_indices,
                                                  rhs);
         if (mass)
@@ -578,22 +373,25 @@ namespace sarcomere
     // rank must not leave the others waiting in a collective call).
     const MPI_Comm comm   = discretisation.mpi_communicator;
     const bool     failed = Utilities::MPI::logical_or(!failure.empty(), comm);
+    const bool     fatal =
+      Utilities::MPI::logical_or(!failure.empty() && !recoverable, comm);
     rhs.compress(VectorOperation::add);
     if (borders)
-      {
-        cavity_load_vector.compress(VectorOperation::add);
-        volume_gradient_vector.compress(VectorOperation::add);
-      }
-    if (cavity_coupled())
-      last_cavity_volume = Utilities::MPI::sum(volume, comm);
+      for (VectorType &gradient : volume_gradients)
+        gradient.compress(VectorOperation::add);
+    for (unsigned int c = 0; c < k; ++c)
+      volumes[c] = Utilities::MPI::sum(cavity_volume[c], comm);
     if (matrix)
       matrix->compress(VectorOperation::add);
     if (pressure_mass)
       pressure_mass->compress(VectorOperation::add);
-    AssertThrow(!failed,
-                ExcMessage(failure.empty() ?
-                             "a cell on another MPI rank failed." :
-                             failure));
+    if (fatal)
+      throw std::runtime_error(failure.empty() ?
+                                 "the assembly failed on another MPI rank." :
+                                 "the assembly failed: " + failure);
+    if (failed)
+      throw StepFailure(failure.empty() ? "a cell on another MPI rank failed." :
+                                          failure);
   }
 
   // The values of u on the locally owned cells, ghost entries included.
@@ -609,7 +407,6 @@ namespace sarcomere
   Assembler::commit(const VectorType &u)
   {
     update_ghosted(u);
-    set_previous_solution(u);
     FEValues<3>               fe_values(*discretisation.mapping,
                           *discretisation.fe,
                           discretisation.quadrature,
@@ -619,8 +416,8 @@ namespace sarcomere
     for (const auto &cell : discretisation.owned_cells())
       {
         fe_values.reinit(cell);
-        fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(ghosted,
-                                                                        grad_u);
+        fe_values[FEValuesExtractors::Vector(first_u_component)]
+          .get_function_gradients(ghosted, grad_u);
         PointHistory *const *points = point_history.cell_points(cell);
         for (unsigned int q = 0; q < grad_u.size(); ++q)
           {
@@ -631,6 +428,7 @@ namespace sarcomere
                                     .stress(point.active,
                                             point.state,
                                             fibre_strain(F, point.frame.fibre),
+                                            current_step,
                                             &trial)
                                     .stress;
             point.state.swap(trial);

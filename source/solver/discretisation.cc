@@ -21,19 +21,22 @@ namespace sarcomere
     class DirichletFunction : public Function<3>
     {
     public:
-      DirichletFunction(const FunctionParser<3> &u_D,
+      DirichletFunction(const SpaceTimeFunction &u_D,
+                        const double             t,
                         const unsigned int       n_components)
         : Function<3>(n_components)
         , u_D(u_D)
+        , t(t)
       {}
       double
       value(const Point<3> &x, const unsigned int c) const override
       {
-        return c < 3 ? u_D.value(x, c) : 0.;
+        return is_displacement(c) ? u_D.value(x, t, c) : 0.;
       }
 
     private:
-      const FunctionParser<3> &u_D;
+      const SpaceTimeFunction &u_D;
+      const double             t;
     };
   } // namespace
 
@@ -49,11 +52,10 @@ namespace sarcomere
     , scene(scene)
     , mixed_(scene.materials.incompressibility == Incompressibility::exact)
   {
-    dirichlet_displacement =
-      make_function_parser<3>(scene.boundary_conditions.dirichlet_displacement,
-                              3,
-                              "x,y,z,t",
-                              "Boundary conditions/Dirichlet displacement");
+    dirichlet_displacement = std::make_unique<SpaceTimeFunction>(
+      scene.boundary_conditions.dirichlet_displacement,
+      3,
+      "Boundary conditions/Dirichlet displacement");
   }
 
   Discretisation::~Discretisation()
@@ -110,11 +112,13 @@ namespace sarcomere
     make_mesh(scene.mesh, triangulation);
     scene.boundary_conditions.check_against(triangulation);
     const auto ids = triangulation.get_boundary_ids();
-    for (const auto id : scene.output.cavity_ids)
-      AssertThrow(std::find(ids.begin(), ids.end(), id) != ids.end(),
-                  ExcMessage(
-                    "Postprocessing/Cavity boundary ids names boundary id " +
-                    std::to_string(id) + ", which the mesh does not have."));
+    for (const Cavity &cavity : scene.cavities)
+      for (const auto id : cavity.boundary_ids)
+        AssertThrow(std::find(ids.begin(), ids.end(), id) != ids.end(),
+                    ExcMessage("Cavities/Boundary ids: the cavity '" +
+                               cavity.name + "' names boundary id " +
+                               std::to_string(id) +
+                               ", which the mesh does not have."));
     make_finite_element();
     dof_handler.distribute_dofs(*fe);
 
@@ -173,8 +177,7 @@ namespace sarcomere
   AffineConstraints<double>
   Discretisation::dirichlet_constraints(const double t) const
   {
-    dirichlet_displacement->set_time(t);
-    const DirichletFunction   u_D(*dirichlet_displacement, fe->n_components());
+    const DirichletFunction u_D(*dirichlet_displacement, t, fe->n_components());
     AffineConstraints<double> constraints(relevant_dofs);
     add_dirichlet_constraints(u_D, constraints);
     constraints.close();

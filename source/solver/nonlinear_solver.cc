@@ -1,13 +1,55 @@
 #include <deal.II/base/mpi.h>
+#include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/sundials/kinsol.h>
 
+#include <sarcomere/base/step_failure.h>
+#include <sarcomere/couplings/coupling.h>
 #include <sarcomere/solver/nonlinear_solver.h>
 
 #include <cmath>
+#include <exception>
 #include <limits>
+
+#include <Epetra_CrsMatrix.h>
 
 namespace sarcomere
 {
+  namespace
+  {
+    // Whether every entry of v is finite: the max-norm skips NaN, the
+    // 2-norm does not.
+    bool
+    is_finite(const VectorType &v)
+    {
+      return std::isfinite(v.l2_norm());
+    }
+
+    // Runs `f`; a failure of the linear algebra (a singular matrix, FGMRES
+    // that does not converge) becomes a StepFailure; running out of memory
+    // and programming errors stay what they are.
+    template <typename Function>
+    auto
+    recoverable(const Function &f)
+    {
+      try
+        {
+          return f();
+        }
+      catch (const StepFailure &)
+        {
+          throw;
+        }
+      catch (const std::bad_alloc &)
+        {
+          throw;
+        }
+      catch (const std::exception &exc)
+        {
+          throw StepFailure(std::string("linear solver: ") + exc.what());
+        }
+    }
+  } // namespace
+
   NonlinearSolver::NonlinearSolver(const Scene          &scene,
                                    const Discretisation &discretisation,
                                    Assembler            &assembler,
@@ -36,6 +78,8 @@ namespace sarcomere
       pressure_mass.reinit(d.sparsity_pattern.block(1, 1));
     VectorType zero;
     d.reinit_owned(zero);
+    assembler.set_cavity_pressures(
+      std::vector<double>(assembler.n_coupled_cavities(), 0.));
     assembler.assemble(zero, nullptr, &matrix, d.zero_constraints);
     double                  stiffness = 0;
     types::global_dof_index offset    = 0;
@@ -56,106 +100,131 @@ namespace sarcomere
                 ExcMessage(
                   "The Jacobian in the reference configuration has no "
                   "positive diagonal: check the material parameters."));
-    if (assembler.cavity_coupled())
+    reference_volumes = assembler.cavity_volumes();
+    cavity_area.clear();
+    for (unsigned int k = 0; k < reference_volumes.size(); ++k)
       {
-        reference_volume = assembler.cavity_volume();
-        AssertThrow(reference_volume > 0,
-                    ExcMessage("The cavity of Postprocessing/Cavity boundary "
-                               "ids has the volume " +
-                               std::to_string(reference_volume) +
+        AssertThrow(reference_volumes[k] > 0,
+                    ExcMessage("The cavity '" + scene.cavities[k].name +
+                               "' of Cavities/Boundary ids has the volume " +
+                               std::to_string(reference_volumes[k]) +
                                " <= 0 in the reference configuration: check "
-                               "the ids and Cavity base point."));
-        cavity_area = std::pow(reference_volume, 2. / 3.);
-        std::vector<IndexSet> partitioning = d.owned_partitioning;
-        IndexSet              scalar(1);
+                               "its ids and Cavities/Base points."));
+        cavity_area.push_back(std::pow(reference_volumes[k], 2. / 3.));
+      }
+    if (!reference_volumes.empty())
+      {
+        // The k pressures: one more block, owned by rank 0.
+        unknowns_partitioning = d.owned_partitioning;
+        IndexSet pressures(reference_volumes.size());
         if (Utilities::MPI::this_mpi_process(d.mpi_communicator) == 0)
-          scalar.add_index(0);
-        partitioning.push_back(scalar);
-        unknowns_partitioning = partitioning;
+          pressures.add_range(0, reference_volumes.size());
+        unknowns_partitioning.push_back(pressures);
       }
   }
 
-  // The coupled unknowns x = (u, p_cav): the blocks of u and one block of
-  // one entry (on rank 0) for the cavity pressure.
+  std::vector<double>
+  NonlinearSolver::cavity_volume_stiffness() const
+  {
+    std::vector<double> K;
+    for (unsigned int k = 0; k < reference_volumes.size(); ++k)
+      K.push_back(force_scale / (cavity_area[k] * reference_volumes[k]));
+    return K;
+  }
+
   void
   NonlinearSolver::reinit_unknowns(VectorType &x) const
   {
-    if (circulation)
+    if (n_cavities() > 0)
       x.reinit(unknowns_partitioning, discretisation.mpi_communicator);
     else
       discretisation.reinit_owned(x);
   }
 
   void
-  NonlinearSolver::extend(const VectorType &u,
-                          const double      p,
-                          VectorType       &x) const
+  NonlinearSolver::extend(const VectorType          &u,
+                          const std::vector<double> &p,
+                          VectorType                &x) const
   {
     reinit_unknowns(x);
     for (unsigned int b = 0; b < u.n_blocks(); ++b)
       x.block(b) = u.block(b);
     const unsigned int last = x.n_blocks() - 1;
-    if (x.block(last).locally_owned_size() == 1)
-      x.block(last)(0) = p;
+    if (n_cavities() > 0 && x.block(last).locally_owned_size() > 0)
+      for (unsigned int k = 0; k < p.size(); ++k)
+        x.block(last)(k) = p[k];
     x.compress(VectorOperation::insert);
   }
 
-  double
+  std::vector<double>
   NonlinearSolver::split(const VectorType &x, VectorType &u) const
   {
     if (u.n_blocks() != discretisation.dofs_per_block.size())
       discretisation.reinit_owned(u);
     for (unsigned int b = 0; b < u.n_blocks(); ++b)
       u.block(b) = x.block(b);
-    const unsigned int last = x.n_blocks() - 1;
-    const double       p =
-      x.block(last).locally_owned_size() == 1 ? x.block(last)(0) : 0.;
-    return Utilities::MPI::sum(p, discretisation.mpi_communicator);
+    std::vector<double> p(n_cavities(), 0.);
+    const unsigned int  last = x.n_blocks() - 1;
+    if (x.block(last).locally_owned_size() == p.size())
+      for (unsigned int k = 0; k < p.size(); ++k)
+        p[k] = x.block(last)(k);
+    for (double &value : p)
+      value = Utilities::MPI::sum(value, discretisation.mpi_communicator);
+    return p;
   }
 
-  double
-  NonlinearSolver::cavity_volume_stiffness() const
-  {
-    return force_scale / (cavity_area * reference_volume);
-  }
-
-  // F(x): the mechanics residual at u with the cavity pressure p, and the
-  // circulation's equation scaled by the cavity area to a force (H.6).
+  // F(x): the mechanics residual at u with the cavity pressures p, and the
+  // coupling's equations scaled by each cavity's area to a force (H.6).
   void
   NonlinearSolver::evaluate(const VectorType &x, VectorType &F)
   {
     const AffineConstraints<double> &zero = discretisation.zero_constraints;
-    if (!circulation)
+    if (n_cavities() == 0)
+      assembler.assemble(x, &F, nullptr, zero);
+    else
       {
-        assembler.assemble(x, &F, nullptr, zero);
-        return;
+        const std::vector<double> p = split(x, u_work);
+        assembler.set_cavity_pressures(p);
+        assembler.assemble(u_work, &F_work, nullptr, zero);
+        const CouplingEquations e =
+          coupling->equations(assembler.cavity_volumes(), p);
+        std::vector<double> r(p.size());
+        for (unsigned int k = 0; k < p.size(); ++k)
+          r[k] = cavity_area[k] * e.residual(k);
+        extend(F_work, r, F);
       }
-    const double p = split(x, u_work);
-    assembler.set_cavity_pressure(p);
-    assembler.assemble(u_work, &F_work, nullptr, zero);
-    const CavityEquation e =
-      circulation->equation(assembler.cavity_volume(), p);
-    extend(F_work, cavity_area * e.residual, F);
+    if (!is_finite(F))
+      throw StepFailure("the residual is not finite (NaN or infinite): a "
+                        "load, a law or the trial state is not finite");
   }
 
-  // J x for x = (du, dp): (K du + g dp, A (dr/dV dV/du . du + dr/dp dp)).
+  // J x for x = (du, dp): (K du + sum_l g_l dp_l,
+  //                        A_k sum_l (dr_k/dV_l dV_l/du . du + dr_k/dp_l
+  //                        dp_l)).
   void
   NonlinearSolver::jacobian_vmult(const VectorType &x, VectorType &y)
   {
-    if (!circulation)
+    if (n_cavities() == 0)
       {
         matrix.vmult(y, x);
         return;
       }
-    const double dp = split(x, u_work);
+    const std::vector<double> dp = split(x, u_work);
     matrix.vmult(F_work, u_work);
-    F_work.add(dp, border_load);
-    const CavityEquation e =
-      circulation->equation(border_volume, border_pressure);
-    extend(F_work,
-           cavity_area *
-             (e.d_volume * (border_gradient * u_work) + e.d_pressure * dp),
-           y);
+    for (unsigned int l = 0; l < dp.size(); ++l)
+      F_work.add(dp[l], border_load[l]);
+    const CouplingEquations e =
+      coupling->equations(border_volume, border_pressure);
+    std::vector<double> y_p(dp.size(), 0.);
+    for (unsigned int l = 0; l < dp.size(); ++l)
+      {
+        const double dV = border_gradient[l] * u_work;
+        for (unsigned int k = 0; k < dp.size(); ++k)
+          y_p[k] += e.d_volume(k, l) * dV + e.d_pressure(k, l) * dp[l];
+      }
+    for (unsigned int k = 0; k < dp.size(); ++k)
+      y_p[k] *= cavity_area[k];
+    extend(F_work, y_p, y);
   }
 
   void
@@ -163,10 +232,10 @@ namespace sarcomere
   {
     linear_solver.invalidate();
     const VectorType *u = &x;
-    if (circulation)
+    if (n_cavities() > 0)
       {
         border_pressure = split(x, u_work);
-        assembler.set_cavity_pressure(border_pressure);
+        assembler.set_cavity_pressures(border_pressure);
         u = &u_work;
       }
     assembler.assemble(*u,
@@ -175,49 +244,102 @@ namespace sarcomere
                        discretisation.zero_constraints,
                        linear_solver.needs_pressure_mass() ? &pressure_mass :
                                                              nullptr);
-    linear_solver.factorize(matrix, pressure_mass);
-    ++report.jacobian_updates;
-    if (circulation)
+    if (n_cavities() > 0)
       {
-        // The border of the bordered system: g = dR/dp_cav, K^-1 g (one
-        // more solve with the same factorisation or preconditioner) and
-        // dV/du at this state.
-        border_volume   = assembler.cavity_volume();
-        border_load     = assembler.cavity_load();
-        border_gradient = assembler.cavity_volume_gradient();
-        discretisation.reinit_owned(border_solution);
-        report.linear_iterations +=
-          linear_solver.solve(border_load, border_solution, 0.);
+        border_volume   = assembler.cavity_volumes();
+        border_gradient = assembler.cavity_volume_gradients();
+        border_load     = border_gradient;
+        for (VectorType &g : border_load)
+          g *= -1.;
+      }
+    factorize_jacobian(report);
+  }
+
+  // The factorisation (or preconditioner) of the assembled J, and with
+  // cavities K^-1 g_k: one more solve each with the same factorisation.
+  void
+  NonlinearSolver::factorize_jacobian(NewtonReport &report)
+  {
+    recoverable([&]() { linear_solver.factorize(matrix, pressure_mass); });
+    ++report.jacobian_updates;
+    border_solution.resize(n_cavities());
+    for (unsigned int k = 0; k < n_cavities(); ++k)
+      {
+        discretisation.reinit_owned(border_solution[k]);
+        report.linear_iterations += recoverable([&]() {
+          return linear_solver.solve(border_load[k], border_solution[k], 0.);
+        });
       }
   }
 
   // The bordered system (H.7)
-  //   [ K          g      ] [du]   [r_u]
-  //   [ a dV/du^T  d      ] [dp] = [r_p],  a = A dr/dV, d = A dr/dp,
-  // by block elimination with K^-1 g from update_jacobian():
-  //   x1 = K^-1 r_u,  dp = (r_p - a dV/du . x1) / (d - a dV/du . K^-1 g),
-  //   du = x1 - dp K^-1 g.
+  //   [ K        G ] [du]   [r_u]    G = (g_1 ... g_k),
+  //   [ A C^T    D ] [dp] = [r_p],   C = (dV_1/du ... dV_k/du),
+  // with A = diag(area) dr/dV and D = diag(area) dr/dp, by block
+  // elimination with X = K^-1 G from the Jacobian's update:
+  //   x1 = K^-1 r_u,  (D - A C^T X) dp = r_p - A C^T x1,  du = x1 - X dp.
   unsigned int
   NonlinearSolver::linear_solve(const VectorType &rhs,
                                 VectorType       &dst,
                                 const double      tolerance)
   {
-    if (!circulation)
-      return linear_solver.solve(rhs, dst, tolerance);
-    const double r_p = split(rhs, F_work);
+    if (n_cavities() == 0)
+      return recoverable(
+        [&]() { return linear_solver.solve(rhs, dst, tolerance); });
+    const std::vector<double> r_p = split(rhs, F_work);
     discretisation.reinit_owned(u_work);
-    const unsigned int iterations =
-      linear_solver.solve(F_work, u_work, tolerance);
-    const CavityEquation e =
-      circulation->equation(border_volume, border_pressure);
-    const double a           = cavity_area * e.d_volume;
-    const double d           = cavity_area * e.d_pressure;
-    const double denominator = d - a * (border_gradient * border_solution);
-    AssertThrow(std::isfinite(denominator) && denominator != 0,
-                ExcMessage("The bordered cavity system is singular."));
-    const double dp = (r_p - a * (border_gradient * u_work)) / denominator;
-    u_work.add(-dp, border_solution);
-    extend(u_work, dp, dst);
+    const unsigned int iterations = recoverable(
+      [&]() { return linear_solver.solve(F_work, u_work, tolerance); });
+    const CouplingEquations e =
+      coupling->equations(border_volume, border_pressure);
+    const unsigned int k = r_p.size();
+    // C^T x1 and C^T X.
+    std::vector<double> Cx1(k);
+    FullMatrix<double>  CX(k, k);
+    for (unsigned int m = 0; m < k; ++m)
+      {
+        Cx1[m] = border_gradient[m] * u_work;
+        for (unsigned int l = 0; l < k; ++l)
+          CX(m, l) = border_gradient[m] * border_solution[l];
+      }
+    LAPACKFullMatrix<double> schur(k, k);
+    Vector<double>           dp(k);
+    for (unsigned int i = 0; i < k; ++i)
+      {
+        double b = r_p[i];
+        for (unsigned int m = 0; m < k; ++m)
+          b -= cavity_area[i] * e.d_volume(i, m) * Cx1[m];
+        dp(i) = b;
+        for (unsigned int l = 0; l < k; ++l)
+          {
+            double s = cavity_area[i] * e.d_pressure(i, l);
+            for (unsigned int m = 0; m < k; ++m)
+              s -= cavity_area[i] * e.d_volume(i, m) * CX(m, l);
+            schur(i, l) = s;
+          }
+      }
+    if (k == 1)
+      {
+        // The scalar case without LAPACK, as the formula reads.
+        if (!(std::isfinite(schur(0, 0)) && schur(0, 0) != 0))
+          throw StepFailure("the bordered cavity system is singular");
+        dp(0) /= schur(0, 0);
+      }
+    else
+      {
+        schur.compute_lu_factorization();
+        schur.solve(dp);
+        for (unsigned int i = 0; i < k; ++i)
+          if (!std::isfinite(dp(i)))
+            throw StepFailure("the bordered cavity system is singular");
+      }
+    std::vector<double> dp_values(k);
+    for (unsigned int l = 0; l < k; ++l)
+      {
+        u_work.add(-dp(l), border_solution[l]);
+        dp_values[l] = dp(l);
+      }
+    extend(u_work, dp_values, dst);
     return iterations;
   }
 
@@ -227,10 +349,10 @@ namespace sarcomere
   // boundary values could invert the boundary cells). K_fc comes from the
   // cell tangents at u; K_ff may be the kept Jacobian.
   void
-  NonlinearSolver::predict(VectorType &u, const double t_new)
+  NonlinearSolver::predict(VectorType &u, const std::vector<double> &p)
   {
     AffineConstraints<double> increment =
-      discretisation.dirichlet_constraints(t_new);
+      discretisation.dirichlet_constraints(assembler.step().t_new);
     VectorType ghosted;
     discretisation.reinit_ghosted(ghosted);
     ghosted       = u;
@@ -248,8 +370,8 @@ namespace sarcomere
     if (!linear_solver.ready())
       {
         VectorType x = u;
-        if (circulation)
-          extend(u, circulation->pressure_guess(), x);
+        if (n_cavities() > 0)
+          extend(u, p, x);
         update_jacobian(x, unused);
       }
     VectorType residual;
@@ -258,7 +380,7 @@ namespace sarcomere
     // entries are zero, and the constrained increments are set below.
     VectorType minus_du;
     discretisation.reinit_owned(minus_du);
-    linear_solver.solve(residual, minus_du, 0.);
+    recoverable([&]() { return linear_solver.solve(residual, minus_du, 0.); });
     increment.distribute(minus_du);
     u -= minus_du;
   }
@@ -278,6 +400,29 @@ namespace sarcomere
       adaptive ? data.maximum_non_linear_iterations + 1 : 1;
     data.no_init_setup = adaptive && linear_solver.ready();
     SUNDIALS::KINSOL<VectorType> kinsol(data, discretisation.mpi_communicator);
+
+    // An error that is not a StepFailure stops KINSOL (an unrecoverable
+    // return value) and is rethrown below.
+    std::exception_ptr fatal;
+    const auto         guarded = [&](const auto &f, bool &failed) {
+      try
+        {
+          f();
+          return 0;
+        }
+      catch (const StepFailure &exc)
+        {
+          report.failure = exc.what();
+          failed         = true;
+          return 1;
+        }
+      catch (...)
+        {
+          fatal  = std::current_exception();
+          failed = true;
+          return -1;
+        }
+    };
 
     const double ratio     = scene.nonlinear_solver.slow_convergence_ratio;
     double       last_norm = -1;
@@ -328,14 +473,12 @@ namespace sarcomere
               return 0;
             }
         }
-      try
-        {
-          evaluate(x, F);
-        }
-      catch (const std::exception &)
+      bool      failed = false;
+      const int code   = guarded([&]() { evaluate(x, F); }, failed);
+      if (failed)
         {
           slow = true;
-          return 1; // recoverable: e.g. an inverted element in a trial state
+          return code; // recoverable: e.g. an inverted element in a trial
         }
       const double norm = F.linfty_norm();
       if (last_norm >= 0) // the first evaluation is at the start: known
@@ -350,48 +493,46 @@ namespace sarcomere
     // set-up is remembered and reported by the linear solve instead.
     bool jacobian_failed  = false;
     kinsol.setup_jacobian = [&](const VectorType &x, const VectorType &) {
-      try
-        {
-          update_jacobian(x, report);
-          jacobian_failed = false;
-          fresh           = true;
-        }
-      catch (const std::exception &)
-        {
-          jacobian_failed = true;
-        }
+      jacobian_failed = false;
+      guarded([&]() { update_jacobian(x, report); }, jacobian_failed);
+      fresh = !jacobian_failed;
       return 0;
     };
     kinsol.solve_with_jacobian =
       [&](const VectorType &rhs, VectorType &dst, const double tol) {
-        try
-          {
+        if (fatal)
+          return -1;
+        bool      failed = false;
+        const int code   = guarded(
+          [&]() {
             if (adaptive && (!linear_solver.ready() || (slow && !fresh)))
               {
                 update_jacobian(last_x, report);
                 jacobian_failed = false;
               }
             if (jacobian_failed)
-              return 1;
+              throw StepFailure(report.failure);
             fresh = false;
             report.linear_iterations += linear_solve(rhs, dst, tol);
             step         = dst;
             step_pending = true;
-          }
-        catch (const std::exception &)
-          {
-            linear_solver.invalidate();
-            return 1;
-          }
-        return 0;
+          },
+          failed);
+        if (failed)
+          linear_solver.invalidate();
+        return code;
       };
 
     try
       {
         report.iterations += kinsol.solve(u);
       }
-    catch (const std::exception &)
-      {}
+    catch (const SUNDIALS::KINSOL<VectorType>::ExcKINSOLError &)
+      {
+        // KINSOL gave up (thrown in Debug builds only); checked below.
+      }
+    if (fatal)
+      std::rethrow_exception(fatal);
     // The residual at the returned iterate, if KINSOL evaluated it last.
     if (last_x.size() != u.size())
       return false;
@@ -404,27 +545,26 @@ namespace sarcomere
   }
 
   NewtonReport
-  NonlinearSolver::solve(VectorType  &u,
-                         const double t_new,
-                         const double p_start)
+  NonlinearSolver::solve(VectorType &u, std::vector<double> &p)
   {
     NewtonReport     report;
     const VectorType start = u;
     VectorType       x, residual;
     try
       {
-        assembler.set_cavity_pressure(p_start);
-        predict(u, t_new);
-        if (circulation)
-          extend(u, p_start, x);
+        assembler.set_cavity_pressures(p);
+        predict(u, p);
+        if (n_cavities() > 0)
+          extend(u, p, x);
         else
           x = u;
         evaluate(x, residual);
       }
-    catch (const std::exception &)
+    catch (const StepFailure &exc)
       {
         u = start;
         linear_solver.invalidate();
+        report.failure = exc.what();
         report.residuals.push_back(std::numeric_limits<double>::quiet_NaN());
         return report;
       }
@@ -441,8 +581,8 @@ namespace sarcomere
           u = start;
           linear_solver.invalidate();
         }
-      else if (circulation)
-        cavity_pressure_value = split(x, u);
+      else if (n_cavities() > 0)
+        p = split(x, u);
       else
         u = x;
       return report;
@@ -452,8 +592,6 @@ namespace sarcomere
         report.converged = true;
         return finish();
       }
-    if (!std::isfinite(initial_residual))
-      return finish();
 
     // Adaptive updates first; if KINSOL fails with them, exact Newton from
     // the predicted state.
@@ -472,10 +610,13 @@ namespace sarcomere
           {
             if (!known)
               evaluate(x, r);
-            final_residual = r.linfty_norm();
+            if (is_finite(r))
+              final_residual = r.linfty_norm();
           }
-        catch (const std::exception &)
-          {}
+        catch (const StepFailure &exc)
+          {
+            report.failure = exc.what();
+          }
         if (report.residuals.back() != final_residual)
           report.residuals.push_back(final_residual);
         report.converged =
@@ -485,6 +626,116 @@ namespace sarcomere
         x = predicted;
         linear_solver.invalidate();
       }
+    if (report.converged)
+      report.failure.clear();
     return finish();
+  }
+
+  namespace
+  {
+    // The values of the owned rows of every block of J, row by row: the
+    // sparsity pattern is fixed, so the order is the same in every run.
+    template <typename Action>
+    void
+    for_each_value(MatrixType &J, const Action &action)
+    {
+      for (unsigned int i = 0; i < J.n_block_rows(); ++i)
+        for (unsigned int j = 0; j < J.n_block_cols(); ++j)
+          {
+            auto &block =
+              const_cast<Epetra_CrsMatrix &>(J.block(i, j).trilinos_matrix());
+            for (int row = 0; row < block.NumMyRows(); ++row)
+              {
+                int     n       = 0;
+                double *values  = nullptr;
+                int    *indices = nullptr;
+                block.ExtractMyRowView(row, n, values, indices);
+                for (int e = 0; e < n; ++e)
+                  action(values[e]);
+              }
+          }
+    }
+
+    std::vector<double>
+    owned_values(const VectorType &v)
+    {
+      std::vector<double> values;
+      for (unsigned int b = 0; b < v.n_blocks(); ++b)
+        values.insert(values.end(), v.block(b).begin(), v.block(b).end());
+      return values;
+    }
+  } // namespace
+
+  void
+  NonlinearSolver::save(StateMap &state) const
+  {
+    state["jacobian/kept"] = {double(linear_solver.ready())};
+    if (!linear_solver.ready())
+      return;
+    std::vector<double> values;
+    for_each_value(const_cast<MatrixType &>(matrix),
+                   [&](const double &a) { values.push_back(a); });
+    state["jacobian/values"] = values;
+    if (linear_solver.needs_pressure_mass())
+      {
+        std::vector<double> mass;
+        for (const auto &entry : pressure_mass)
+          mass.push_back(entry.value());
+        state["jacobian/pressure mass"] = mass;
+      }
+    state["jacobian/border volume"]   = border_volume;
+    state["jacobian/border pressure"] = border_pressure;
+    for (unsigned int k = 0; k < border_gradient.size(); ++k)
+      state["jacobian/border gradient " + std::to_string(k)] =
+        owned_values(border_gradient[k]);
+  }
+
+  void
+  NonlinearSolver::load(const StateMap &state)
+  {
+    linear_solver.invalidate();
+    if (state_entry(state, "jacobian/kept", 1)[0] == 0)
+      return;
+    const auto &values = state_entry(state, "jacobian/values");
+    std::size_t i      = 0;
+    for_each_value(matrix, [&](double &a) {
+      AssertThrow(i < values.size(),
+                  ExcMessage("--resume: the checkpoint's Jacobian does not "
+                             "fit this scene."));
+      a = values[i++];
+    });
+    AssertThrow(i == values.size(),
+                ExcMessage("--resume: the checkpoint's Jacobian does not fit "
+                           "this scene."));
+    if (linear_solver.needs_pressure_mass())
+      {
+        const auto &mass = state_entry(state,
+                                       "jacobian/pressure mass",
+                                       pressure_mass.n_nonzero_elements());
+        std::size_t m    = 0;
+        for (auto &entry : pressure_mass)
+          entry.value() = mass[m++];
+      }
+    const unsigned int k = n_cavities();
+    border_volume        = state_entry(state, "jacobian/border volume", k);
+    border_pressure      = state_entry(state, "jacobian/border pressure", k);
+    border_gradient.resize(k);
+    border_load.resize(k);
+    for (unsigned int c = 0; c < k; ++c)
+      {
+        discretisation.reinit_owned(border_gradient[c]);
+        const auto &g =
+          state_entry(state,
+                      "jacobian/border gradient " + std::to_string(c),
+                      border_gradient[c].locally_owned_size());
+        auto from = g.begin();
+        for (unsigned int b = 0; b < border_gradient[c].n_blocks(); ++b)
+          for (auto &entry : border_gradient[c].block(b))
+            entry = *from++;
+        border_load[c] = border_gradient[c];
+        border_load[c] *= -1.;
+      }
+    NewtonReport unused;
+    factorize_jacobian(unused);
   }
 } // namespace sarcomere

@@ -90,4 +90,32 @@ namespace sarcomere
           }
       }
   }
+
+  void
+  QuadraturePointHistory::save(StateMap &state) const
+  {
+    std::vector<double> values;
+    for (const PointHistory *point : owned_points)
+      {
+        values.insert(values.end(), point->state.begin(), point->state.end());
+        values.push_back(point->active_stress);
+      }
+    state["quadrature points"] = values;
+  }
+
+  void
+  QuadraturePointHistory::load(const StateMap &state)
+  {
+    std::size_t n_values = 0;
+    for (const PointHistory *point : owned_points)
+      n_values += point->state.size() + 1;
+    const auto &values = state_entry(state, "quadrature points", n_values);
+    auto        value  = values.begin();
+    for (PointHistory *point : owned_points)
+      {
+        for (double &x : point->state)
+          x = *value++;
+        point->active_stress = *value++;
+      }
+  }
 } // namespace sarcomere

@@ -10,6 +10,7 @@
 #include <deal.II/base/point.h>
 
 #include <sarcomere/base/plugin_registry.h>
+#include <sarcomere/solver/step_info.h>
 
 #include <memory>
 #include <string>
@@ -89,15 +90,6 @@ namespace sarcomere
       (void)times;
     }
 
-    // Called once per step, on one thread, before any stress(): the step
-    // goes from the accepted time t_old to t_new.
-    virtual void
-    set_step(const double t_old, const double t_new)
-    {
-      (void)t_old;
-      (void)t_new;
-    }
-
     // Whether sigma1D is a prescribed function of the point and the time
     // (not of the strain or a state), and its value at `point` and time t:
     // the statistics column prescribed_tension. Called on one thread.
@@ -114,13 +106,15 @@ namespace sarcomere
       return 0;
     }
 
-    // sigma1D at t_new for the trial fibre strain e1D, from the committed
-    // state `state` at t_old; the trial state goes into `trial` if it is not
-    // null. Pure and thread-safe: called at every Newton iterate.
+    // sigma1D at step.t_new for the trial fibre strain e1D, from the
+    // committed state `state` at step.t_old; the trial state goes into
+    // `trial` if it is not null. Pure and thread-safe: called at every
+    // Newton iterate. A law keeps no clock: the step is an argument.
     virtual ActiveStress
     stress(const ActivePoint         &point,
            const std::vector<double> &state,
            const double               fibre_strain,
+           const StepInfo            &step,
            std::vector<double>       *trial) const = 0;
   };
 

@@ -44,13 +44,11 @@ namespace sarcomere
     initialize(const ActivePoint   &point,
                std::vector<double> &state) const override;
 
-    void
-    set_step(const double t_old, const double t_new) override;
-
     ActiveStress
     stress(const ActivePoint         &point,
            const std::vector<double> &state,
            const double               fibre_strain,
+           const StepInfo            &step,
            std::vector<double>       *trial) const override;
 
     // The quadrature-point kernel.
@@ -69,7 +67,6 @@ namespace sarcomere
   private:
     std::unique_ptr<BCSLaw>            law;
     std::unique_ptr<FunctionParser<3>> initial_condition; // kc; tau_c
-    double                             t_old = 0, t_new = 0;
   };
 } // namespace sarcomere
 

@@ -24,8 +24,6 @@ namespace sarcomere
     bool         print_timing;
     unsigned int checkpoint_interval; // steps between checkpoints, 0: none
     std::vector<std::pair<std::string, Point<3>>> points; // labelled points
-    std::vector<types::boundary_id> cavity_ids; // surfaces enclosing a cavity
-    Point<3>                        cavity_base_point; // on the closing plane
 
     static void
     declare_parameters(ParameterHandler &prm);

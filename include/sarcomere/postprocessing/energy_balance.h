@@ -6,7 +6,8 @@
 // each accumulated from t = 0 with the trapezoidal rule:
 //   W_active   = -sum int (s_n + s_n+1)/2 (e1D_n+1 - e1D_n) dV   (work the
 //                sarcomeres deliver: tension times shortening),
-//   W_pressure = -sum (p_n + p_n+1)/2 (V_n+1 - V_n)              (stroke work),
+//   W_pressure = -sum_k sum (p_n + p_n+1)/2 (V_n+1 - V_n)  (stroke work of
+//                every coupled cavity k),
 //   D_dashpot  =  sum int c |(u_n+1 - u_n)[.N]|^2 / dt dA,
 //   E_stored   =  int W(F) [+ U(J)] dV + int k/2 |u[.N]|^2 dA.
 // Over a periodic beat Delta E_stored = 0; the balance residual of the
@@ -14,7 +15,7 @@
 #ifndef sarcomere_postprocessing_energy_balance_h
 #define sarcomere_postprocessing_energy_balance_h
 
-#include <sarcomere/circulation/circulation.h>
+#include <sarcomere/base/state.h>
 #include <sarcomere/postprocessing/solver_access.h>
 
 namespace sarcomere
@@ -22,7 +23,7 @@ namespace sarcomere
   class EnergyBalance : public Postprocessor
   {
   public:
-    EnergyBalance(const SolverAccess &access, const Circulation &circulation);
+    explicit EnergyBalance(const SolverAccess &access);
 
     std::vector<StatisticsColumn>
     columns() const override
@@ -52,18 +53,17 @@ namespace sarcomere
     // set-up and after a restart), with the totals so far.
     void
     restart(const std::vector<double> &totals = {0, 0, 0});
-    std::vector<double>
-    totals() const
-    {
-      return {active_work, pressure_work, dissipation};
-    }
+
+    // The totals, under the name "energy balance".
+    void
+    save(StateMap &state) const;
+    void
+    load(const StateMap &state);
 
   private:
-    const Circulation &circulation;
-
     // The previous accepted state.
-    mutable double previous_time = 0, previous_pressure = 0,
-                   previous_volume = 0;
+    mutable double              previous_time = 0;
+    mutable std::vector<double> previous_pressures, previous_volumes;
     mutable std::vector<double> previous_strain, previous_stress;
     mutable VectorType          previous_solution;
     mutable double active_work = 0, pressure_work = 0, dissipation = 0;

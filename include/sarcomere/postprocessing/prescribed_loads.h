@@ -7,9 +7,9 @@
 #ifndef sarcomere_postprocessing_prescribed_loads_h
 #define sarcomere_postprocessing_prescribed_loads_h
 
-#include <deal.II/base/function_parser.h>
 
 #include <sarcomere/postprocessing/solver_access.h>
+#include <sarcomere/utilities/space_time_function.h>
 
 #include <memory>
 
@@ -34,7 +34,7 @@ namespace sarcomere
     values() const override;
 
   private:
-    std::unique_ptr<FunctionParser<3>> pressure; // with Pressure boundary ids
+    std::unique_ptr<SpaceTimeFunction> pressure; // with Pressure boundary ids
     bool                               tension = false;
   };
 } // namespace sarcomere

@@ -1,7 +1,7 @@
 // Read-only access to the state of the solver for postprocessors and
 // output: the scene, the discretisation, the solution, the quadrature-point
-// history and the last accepted time. Postprocessors never reach into the
-// driver.
+// history, the cavities' volumes and pressures and the last accepted time.
+// Postprocessors never reach into the driver.
 #ifndef sarcomere_postprocessing_solver_access_h
 #define sarcomere_postprocessing_solver_access_h
 
@@ -21,11 +21,15 @@ namespace sarcomere
                  const Discretisation         &discretisation,
                  const QuadraturePointHistory &point_history,
                  const VectorType             &solution,
+                 const std::vector<double>    &cavity_volumes,
+                 const std::vector<double>    &cavity_pressures,
                  const double                 &time)
       : scene_(scene)
       , discretisation_(discretisation)
       , point_history_(point_history)
       , solution_(solution)
+      , cavity_volumes_(cavity_volumes)
+      , cavity_pressures_(cavity_pressures)
       , time_(time)
     {}
 
@@ -50,6 +54,18 @@ namespace sarcomere
     {
       return solution_;
     }
+    // V_k of every cavity of the scene, and p_k of the coupled ones
+    // (empty without a coupling), in the last accepted state.
+    const std::vector<double> &
+    cavity_volumes() const
+    {
+      return cavity_volumes_;
+    }
+    const std::vector<double> &
+    cavity_pressures() const
+    {
+      return cavity_pressures_;
+    }
     // The last accepted time.
     double
     time() const
@@ -62,6 +78,8 @@ namespace sarcomere
     const Discretisation         &discretisation_;
     const QuadraturePointHistory &point_history_;
     const VectorType             &solution_;
+    const std::vector<double>    &cavity_volumes_;
+    const std::vector<double>    &cavity_pressures_;
     const double                 &time_;
   };
 

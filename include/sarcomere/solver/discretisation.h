@@ -7,7 +7,6 @@
 #define sarcomere_solver_discretisation_h
 
 #include <deal.II/base/function.h>
-#include <deal.II/base/function_parser.h>
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature.h>
@@ -22,6 +21,7 @@
 
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/linear_algebra.h>
+#include <sarcomere/utilities/space_time_function.h>
 
 #include <memory>
 #include <string>
@@ -29,6 +29,17 @@
 namespace sarcomere
 {
   using namespace dealii;
+
+  // The components of the finite element (as in step-44): the displacement
+  // u_x, u_y, u_z from first_u_component, then, with the mixed
+  // formulation, the pressure at p_component.
+  constexpr unsigned int first_u_component = 0;
+  constexpr unsigned int p_component       = 3;
+  constexpr bool
+  is_displacement(const unsigned int component)
+  {
+    return component < p_component;
+  }
 
   class Discretisation
   {
@@ -100,7 +111,7 @@ namespace sarcomere
     const Scene                       &scene;
     const bool                         mixed_;
     std::string                        description_;
-    std::unique_ptr<FunctionParser<3>> dirichlet_displacement;
+    std::unique_ptr<SpaceTimeFunction> dirichlet_displacement;
   };
 } // namespace sarcomere
 

@@ -1,14 +1,16 @@
-// One time step's nonlinear problem R(u; t_{n+1}) = 0 (doc/equations.md,
+// One time step's nonlinear problem R(u, p; t_{n+1}) = 0 (doc/equations.md,
 // section 5; doc/solvers.md): a linearised predictor for changed Dirichlet
 // values, then SUNDIALS KINSOL with the exact Jacobian, kept across
 // iterations and steps while it converges fast enough, and the linear
-// solver of the scene.
+// solver of the scene. With a coupling, the k cavity pressures are
+// unknowns too, and the bordered system is solved by eliminating its k x k
+// Schur complement.
 #ifndef sarcomere_solver_nonlinear_solver_h
 #define sarcomere_solver_nonlinear_solver_h
 
 #include <deal.II/base/timer.h>
 
-#include <sarcomere/circulation/circulation.h>
+#include <sarcomere/base/state.h>
 #include <sarcomere/solver/assembler.h>
 #include <sarcomere/solver/discretisation.h>
 #include <sarcomere/solver/linear_algebra.h>
@@ -19,6 +21,8 @@
 
 namespace sarcomere
 {
+  class Coupling;
+
   // What one Newton solve did.
   struct NewtonReport
   {
@@ -27,6 +31,7 @@ namespace sarcomere
     unsigned int        jacobian_updates  = 0; // assemblies + factorisations
     unsigned int        linear_iterations = 0;
     std::vector<double> residuals; // max-norm at each iterate
+    std::string         failure;   // why the last try failed, if it did
   };
 
   class NonlinearSolver
@@ -38,9 +43,9 @@ namespace sarcomere
                     TimerOutput          &timer);
 
     // Sizes the Jacobian on the sparsity pattern of the discretisation,
-    // chooses the linear solver and measures the force scale in the
-    // reference configuration (the quadrature-point history must be set
-    // up).
+    // chooses the linear solver, measures the force scale and the cavity
+    // volumes in the reference configuration (the quadrature-point history
+    // must be set up).
     void
     setup();
 
@@ -52,12 +57,20 @@ namespace sarcomere
       return 1e3 * std::numeric_limits<double>::epsilon() * force_scale;
     }
 
-    // Solves R(u; t_new) = 0 starting from u, the accepted solution at the
-    // previous time (the assembler's step must be set), and the cavity
-    // pressure from `cavity_pressure` with a coupled cavity. On success u
-    // is the solution; otherwise u is left as it was.
+    // Solves R(u, p; t_new) = 0 for the assembler's step, starting from u
+    // and the cavity pressures p (with a coupling, whose trial equations
+    // close the system). On success u and p are the solution; otherwise
+    // they are left as they were. A recoverable failure (StepFailure) is a
+    // report that did not converge; any other error throws.
     NewtonReport
-    solve(VectorType &u, const double t_new, const double cavity_pressure = 0);
+    solve(VectorType &u, std::vector<double> &p);
+
+    // The coupling of the cavity pressures (nullptr: none).
+    void
+    set_coupling(const Coupling *c)
+    {
+      coupling = c;
+    }
 
     MatrixType &
     jacobian()
@@ -65,8 +78,8 @@ namespace sarcomere
       return matrix;
     }
 
-    // The kept Jacobian no longer belongs to this problem (e.g. after a
-    // restart or an assembly for a test).
+    // The kept Jacobian no longer belongs to this problem (e.g. after an
+    // assembly for a test).
     void
     forget_jacobian()
     {
@@ -79,50 +92,46 @@ namespace sarcomere
       return linear_solver;
     }
 
-    // Couples the cavity pressure to `circulation` (nullptr: uncoupled):
-    // every solve then also finds p_cav, with the circulation's equation
-    // of the trial phase closing the system.
-    void
-    set_circulation(Circulation *c)
+    // The cavity volumes in the reference configuration and the volume
+    // stiffnesses K_V (coupling.h) that make the volume rows as large as
+    // the force residuals.
+    const std::vector<double> &
+    reference_cavity_volumes() const
     {
-      circulation = c;
+      return reference_volumes;
     }
-
-    // The cavity pressure of the last converged solve.
-    double
-    cavity_pressure() const
-    {
-      return cavity_pressure_value;
-    }
-
-    // The cavity volume in the reference configuration and the volume
-    // stiffness K_V (circulation.h) that makes the isovolumic rows as large
-    // as the force residuals (only with a coupled cavity).
-    double
-    reference_cavity_volume() const
-    {
-      return reference_volume;
-    }
-    double
+    std::vector<double>
     cavity_volume_stiffness() const;
+
+    // The kept Jacobian (its values, the border and whether it is
+    // factorised), so that a resumed run continues with the same matrix as
+    // a run that never stopped.
+    void
+    save(StateMap &state) const;
+    void
+    load(const StateMap &state);
 
   private:
     // u += one linearised step towards the Dirichlet values at t_new.
     void
-    predict(VectorType &u, const double t_new);
+    predict(VectorType &u, const std::vector<double> &p);
 
-    // J(x) assembled and factorised (or preconditioned); with a cavity
+    // J(x) assembled and factorised (or preconditioned); with cavities
     // also the border of the bordered system.
     void
     update_jacobian(const VectorType &x, NewtonReport &report);
+    void
+    factorize_jacobian(NewtonReport &report);
 
-    // The unknowns x: u, or (u, p_cav) with a coupled cavity.
+    // The unknowns x: u, or (u, p) with coupled cavities.
     void
     reinit_unknowns(VectorType &x) const;
     void
-    extend(const VectorType &u, const double p, VectorType &x) const;
-    // u from x; returns p_cav (on every rank).
-    double
+    extend(const VectorType          &u,
+           const std::vector<double> &p,
+           VectorType                &x) const;
+    // u from x; returns p (on every rank).
+    std::vector<double>
     split(const VectorType &x, VectorType &u) const;
 
     // F(x), J x and J^-1 b of the (bordered) system.
@@ -143,6 +152,12 @@ namespace sarcomere
                  NewtonReport &report,
                  VectorType   &residual);
 
+    unsigned int
+    n_cavities() const
+    {
+      return coupling ? assembler.n_coupled_cavities() : 0;
+    }
+
     const Scene                   &scene;
     const Discretisation          &discretisation;
     Assembler                     &assembler;
@@ -152,16 +167,16 @@ namespace sarcomere
     LinearSolver                   linear_solver;
     double                         force_scale = 0;
 
-    // The coupled cavity (H.6-H.7).
-    Circulation          *circulation           = nullptr;
-    double                cavity_pressure_value = 0;
-    double                reference_volume      = 0;
-    double                cavity_area           = 1; // V_ref^(2/3)
+    // The coupled cavities (H.6-H.7).
+    const Coupling       *coupling = nullptr;
+    std::vector<double>   reference_volumes;
+    std::vector<double>   cavity_area; // V_ref^(2/3)
     std::vector<IndexSet> unknowns_partitioning;
     VectorType            u_work, F_work; // mechanics-sized work vectors
-    // The border at the last Jacobian: state, g, K^-1 g, dV/du.
-    double     border_volume = 0, border_pressure = 0;
-    VectorType border_load, border_solution, border_gradient;
+    // The border at the last Jacobian: state, dV_k/du, g_k = -dV_k/du and
+    // K^-1 g_k.
+    std::vector<double>     border_volume, border_pressure;
+    std::vector<VectorType> border_gradient, border_load, border_solution;
   };
 } // namespace sarcomere
 

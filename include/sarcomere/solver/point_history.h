@@ -8,6 +8,7 @@
 #include <deal.II/base/quadrature_point_data.h>
 
 #include <sarcomere/active_laws/active_law.h>
+#include <sarcomere/base/state.h>
 #include <sarcomere/materials/passive_law.h>
 #include <sarcomere/solver/discretisation.h>
 
@@ -50,6 +51,13 @@ namespace sarcomere
     {
       return owned_points;
     }
+
+    // The committed state and sigma1D of every point, under the name
+    // "quadrature points".
+    void
+    save(StateMap &state) const;
+    void
+    load(const StateMap &state);
 
   private:
     CellDataStorage<typename Triangulation<3>::cell_iterator, PointHistory>

@@ -1,76 +1,72 @@
-// The quasi-static, total-Lagrangian finite-strain problem (doc/equations.md):
-// find u (and p) with R(u, p; t) = 0 at every time t_n. The driver composes
-// the discretisation, the quadrature-point history, the assembler, the
-// nonlinear solver, the step control and the postprocessors; run() is the
-// time loop.
+// The total-Lagrangian finite-strain problem (doc/equations.md): find u
+// (with the mixed formulation also p, with a coupling also the cavity
+// pressures) with R = 0 at every time t_n. The driver composes the
+// discretisation, the quadrature-point history, the assembler, the
+// nonlinear solver, the time integrator and the coupling; run() is the time
+// loop, and the run directory and the run report do the files and the
+// words.
 #ifndef sarcomere_solver_solid_h
 #define sarcomere_solver_solid_h
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 
-#include <sarcomere/circulation/circulation.h>
+#include <sarcomere/base/state.h>
+#include <sarcomere/output/run_report.h>
 #include <sarcomere/output/vtu_output.h>
-#include <sarcomere/postprocessing/active_stress.h>
-#include <sarcomere/postprocessing/cavity_volume.h>
-#include <sarcomere/postprocessing/energy_balance.h>
-#include <sarcomere/postprocessing/prescribed_loads.h>
 #include <sarcomere/postprocessing/solver_access.h>
 #include <sarcomere/postprocessing/statistics.h>
-#include <sarcomere/postprocessing/tracked_points.h>
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/assembler.h>
-#include <sarcomere/solver/checkpoint.h>
 #include <sarcomere/solver/discretisation.h>
 #include <sarcomere/solver/linear_algebra.h>
 #include <sarcomere/solver/nonlinear_solver.h>
 #include <sarcomere/solver/point_history.h>
-#include <sarcomere/solver/step_control.h>
+#include <sarcomere/solver/time_integrator.h>
 
 #include <memory>
 #include <vector>
 
 namespace sarcomere
 {
+  class Coupling;
+
   class Solid
   {
   public:
     explicit Solid(const Scene &scene);
+    ~Solid();
 
-    // The circulation behind the cavity, or nullptr.
-    const Circulation *
-    get_circulation() const
-    {
-      return circulation.get();
-    }
-
-    // Mesh, finite element, DoFs, matrices, quadrature-point history and
-    // postprocessors; checks every input that refers to the mesh. Writes
-    // nothing.
+    // Mesh, finite element, DoFs, matrices, quadrature-point history,
+    // coupling and postprocessors; checks every input that refers to the
+    // mesh. Writes nothing.
     void
     setup();
 
     // With `quiet`, run() prints no line per step (nor the opening line):
     // only the summary at the end.
     void
-    set_quiet(const bool quiet);
+    set_quiet(const bool quiet)
+    {
+      progress.set_condition(!quiet && pcout.is_active());
+    }
 
     // The whole time loop with output; with `resume`, from the newest
-    // checkpoint in Output/Directory. Call setup() first. Prints one line
-    // per step (step, time, Newton iterations, residuals and, on a
-    // terminal only, the estimated wall time left) and the summary.
+    // checkpoint in Output/Directory. Call setup() first.
     void
     run(const bool resume = false);
 
     // Solves for time t from the accepted state at the previous time. If
-    // Newton converged, the step is accepted: the quadrature-point state is
-    // committed and the time advances; otherwise nothing changes.
+    // Newton converged, the step is accepted: the quadrature-point state and
+    // the coupling are committed and the time advances; otherwise nothing
+    // changes.
     NewtonReport
     solve_time_step(const double t);
 
     // Residual R(u; t) and, if `matrix` is given, dR/du, with `constraints`
     // (by default the homogeneous Dirichlet ones), for the step from the
-    // last accepted time to t. For tests.
+    // last accepted time to t, with the assembler's cavity pressures. For
+    // tests.
     void
     assemble(const VectorType                &u,
              const double                     t,
@@ -104,7 +100,7 @@ namespace sarcomere
       return discretisation.zero_constraints;
     }
     // The owned entries of the solution. A caller that changes them calls
-    // solution_changed() before anything evaluates the solution.
+    // solution_changed(), which makes them the accepted state.
     VectorType &
     get_solution()
     {
@@ -112,8 +108,8 @@ namespace sarcomere
     }
     void
     solution_changed();
-    // The assembler, e.g. for the cavity borders of the last assembly (for
-    // tests).
+    // The assembler, e.g. for the cavity pressures of the next assembly,
+    // the cavity volumes and their gradients (for tests).
     Assembler &
     get_assembler()
     {
@@ -128,66 +124,41 @@ namespace sarcomere
     // sigma1D at every quadrature point of the last accepted state.
     std::vector<double>
     active_stresses() const;
-    double
-    cavity_volume() const;
+    // V_k of every cavity in the last accepted state.
+    const std::vector<double> &
+    cavity_volumes() const
+    {
+      return volumes;
+    }
     std::vector<Point<3>>
     point_positions() const;
 
+    // The accepted state of every component, under each one's own names,
+    // and back (checkpoints).
+    void
+    save(StateMap &state) const;
+    void
+    load(const StateMap &state);
+
   private:
-    // Everything needed to continue the run from this accepted step, and
-    // back.
-    Checkpoint
-    checkpoint(const unsigned int step,
-               const unsigned int n_newton,
-               const StepControl &step_control) const;
-    void
-    restore(const Checkpoint &checkpoint,
-            unsigned int     &step,
-            unsigned int     &n_newton,
-            StepControl      &step_control);
-
-    // The columns of statistics.csv and a row of them for the accepted
-    // state.
-    std::vector<StatisticsColumn>
-    statistics_columns() const;
-    std::vector<double>
-    statistics_row(const unsigned int step, const NewtonReport &report) const;
-
-    void
-    print_beat_summary() const;
-
-    // The start of the step to t (Nonlinear solver/Predictor) in `solution`;
-    // returns the cavity pressure to start from.
-    double
-    predict(const double t);
-    // Remembers the accepted state `start` before the step to t.
-    void
-    accept_step(const VectorType &start, const double t);
-
-    const Scene           &scene;
-    ConditionalOStream     pcout;    // rank 0
-    ConditionalOStream     progress; // rank 0 unless quiet
-    mutable TimerOutput    timer;
-    Discretisation         discretisation;
-    QuadraturePointHistory point_history;
-    Assembler              assembler;
-    NonlinearSolver        nonlinear_solver;
-    VectorType             solution;         // owned entries
-    VectorType             ghosted_solution; // for the postprocessors
-    double                 time = 0;         // the last accepted time
-    // The accepted state before the last step, for the extrapolation.
-    VectorType                   previous_solution;
-    double                       previous_step     = 0;
-    double                       previous_pressure = 0;
-    CardiacPhase                 previous_phase    = CardiacPhase::filling;
-    SolverAccess                 access;
-    std::unique_ptr<Circulation> circulation; // with Circulation/Model
-    EnergyBalance *energy_balance = nullptr;  // one of the postprocessors
-
-    std::vector<std::unique_ptr<Postprocessor>> postprocessors;
-    std::unique_ptr<TrackedPoints>              tracked_points;
-    StatisticsFile                              statistics;
-    std::unique_ptr<VTUOutput>                  vtu_output;
+    const Scene              &scene;
+    ConditionalOStream        pcout;    // rank 0
+    ConditionalOStream        progress; // rank 0 unless quiet
+    mutable TimerOutput       timer;
+    Discretisation            discretisation;
+    QuadraturePointHistory    point_history;
+    Assembler                 assembler;
+    NonlinearSolver           nonlinear_solver;
+    TimeIntegrator            integrator;
+    std::unique_ptr<Coupling> coupling;         // with Circulation/Model
+    VectorType                solution;         // owned entries
+    VectorType                ghosted_solution; // for the postprocessors
+    // The accepted state: V_k of every cavity, p_k of the coupled ones.
+    std::vector<double>        volumes, pressures;
+    double                     time = 0; // the last accepted time
+    SolverAccess               access;
+    std::unique_ptr<RunReport> report;
+    std::unique_ptr<VTUOutput> vtu_output;
   };
 } // namespace sarcomere
 

@@ -7,6 +7,7 @@
 #ifndef sarcomere_solver_step_control_h
 #define sarcomere_solver_step_control_h
 
+#include <sarcomere/base/state.h>
 #include <sarcomere/solver/solver_parameters.h>
 
 #include <string>
@@ -42,24 +43,19 @@ namespace sarcomere
       return dt;
     }
 
-    // Everything the control remembers, for checkpoints.
-    struct State
+    // Everything the control remembers, under the name "step control".
+    void
+    save(StateMap &state) const
     {
-      double       dt;
-      unsigned int level;
-      unsigned int failures;
-    };
-    State
-    state() const
-    {
-      return {dt, level, failures};
+      state["step control"] = {dt, double(level), double(failures)};
     }
     void
-    set_state(const State &state)
+    load(const StateMap &state)
     {
-      dt       = state.dt;
-      level    = state.level;
-      failures = state.failures;
+      const auto &s = state_entry(state, "step control", 3);
+      dt            = s[0];
+      level         = static_cast<unsigned int>(s[1]);
+      failures      = static_cast<unsigned int>(s[2]);
     }
 
   private:

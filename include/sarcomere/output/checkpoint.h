@@ -2,8 +2,10 @@
 // stopped, in a Boost binary archive (doubles bit for bit). Written
 // atomically every Output/Checkpoint interval steps; the newest two are
 // kept, and resuming takes the newest one that reads back whole.
-#ifndef sarcomere_solver_checkpoint_h
-#define sarcomere_solver_checkpoint_h
+#ifndef sarcomere_output_checkpoint_h
+#define sarcomere_output_checkpoint_h
+
+#include <sarcomere/base/state.h>
 
 #include <map>
 #include <string>
@@ -14,28 +16,20 @@ namespace sarcomere
 {
   struct Checkpoint
   {
-    unsigned int        step            = 0;
-    double              time            = 0;
-    unsigned int        n_newton        = 0;
-    double              step_size       = 0; // the step control's state
-    unsigned int        step_level      = 0;
-    unsigned int        failures        = 0;
-    unsigned int        statistics_rows = 0;
-    std::vector<double> solution;
-    // Per quadrature point, in the order of the point history: the active
-    // law's state, then the committed sigma1D.
-    std::vector<double>                         point_values;
+    unsigned int                                step            = 0;
+    double                                      time            = 0;
+    unsigned int                                statistics_rows = 0;
     std::vector<std::pair<double, std::string>> pvd_records;
-    // Named state of further models (e.g. a circulation), saved and restored
-    // by whoever owns it.
-    std::map<std::string, std::vector<double>> extra;
+    // What each component of the run saved under its own names
+    // (Solid::save): the solution and its history, the quadrature points,
+    // the coupling, the kept Jacobian, the step control, ...
+    StateMap state;
 
     template <class Archive>
     void
     serialize(Archive &archive, const unsigned int /*version*/)
     {
-      archive &step &time &n_newton &step_size &step_level &failures
-        &statistics_rows &solution &point_values &pvd_records &extra;
+      archive &step &time &statistics_rows &pvd_records &state;
     }
   };
 

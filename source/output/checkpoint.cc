@@ -2,7 +2,7 @@
 
 #include <deal.II/base/utilities.h>
 
-#include <sarcomere/solver/checkpoint.h>
+#include <sarcomere/output/checkpoint.h>
 #include <sarcomere/utilities/output_file.h>
 
 #include <algorithm>

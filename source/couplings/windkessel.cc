@@ -1,4 +1,4 @@
-#include <sarcomere/circulation/windkessel.h>
+#include <sarcomere/couplings/windkessel.h>
 
 #include <cmath>
 

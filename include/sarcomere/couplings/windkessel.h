@@ -3,8 +3,8 @@
 // parallel to a peripheral resistance R_p, draining to p_ven,
 //   C dp_c/dt = Q - (p_c - p_ven) / R_p,   p_ao = p_c + Z_c Q,
 // with Q the flow into the aorta.
-#ifndef sarcomere_circulation_windkessel_h
-#define sarcomere_circulation_windkessel_h
+#ifndef sarcomere_couplings_windkessel_h
+#define sarcomere_couplings_windkessel_h
 
 namespace sarcomere
 {

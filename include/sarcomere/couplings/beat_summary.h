@@ -1,0 +1,50 @@
+// What one beat (one heart period) of a ventricle did, and the table of
+// beats at the end of a run.
+#ifndef sarcomere_couplings_beat_summary_h
+#define sarcomere_couplings_beat_summary_h
+
+#include <ostream>
+#include <vector>
+
+namespace sarcomere
+{
+  struct BeatSummary
+  {
+    unsigned int beat;
+    double       end_diastolic_volume; // V when the mitral valve closes [m^3]
+    double       end_systolic_volume;  // V when the aortic valve closes [m^3]
+    double       peak_pressure;        // max p [Pa]
+    double       end_diastolic_pressure;
+    double       aortic_systolic;  // max p_ao [Pa]
+    double       aortic_diastolic; // min p_ao [Pa]
+    double       stroke_work;      // -sum p dV over the beat [J]
+    bool         complete;         // the run covered the whole period
+
+    double
+    stroke_volume() const
+    {
+      return end_diastolic_volume - end_systolic_volume;
+    }
+    double
+    ejection_fraction() const
+    {
+      return stroke_volume() / end_diastolic_volume;
+    }
+
+    // The summary as numbers (for checkpoints) and back.
+    static constexpr unsigned int n_values = 9;
+    void
+    append_to(std::vector<double> &values) const;
+    static BeatSummary
+    from(const double *values);
+  };
+
+  // EDV, ESV, SV, EF, peak and end-diastolic pressure, the aortic pressures
+  // and the stroke work of each beat (mL, mmHg, J), with the change from
+  // the beat before.
+  void
+  print_beat_summaries(std::ostream                   &out,
+                       const std::vector<BeatSummary> &beats);
+} // namespace sarcomere
+
+#endif
