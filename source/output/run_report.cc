@@ -254,8 +254,12 @@ namespace sarcomere
     std::ostringstream reason;
     reason << "last residual " << std::scientific << std::setprecision(3)
            << report.residuals.back();
-    if (!report.failure.empty())
-      reason << "; " << report.failure;
+    // The step control ends the message with a full stop.
+    std::string failure = report.failure;
+    while (!failure.empty() && failure.back() == '.')
+      failure.pop_back();
+    if (!failure.empty())
+      reason << "; " << failure;
     return reason.str();
   }
 
