@@ -4,6 +4,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <sarcomere/utilities/input.h>
+#include <sarcomere/utilities/input_files.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -234,6 +235,7 @@ namespace sarcomere
   std::vector<double>
   read_numbers(const std::string &file, const std::string &entry)
   {
+    require_regular_file(file, entry); // a FIFO would block the read
     std::ifstream in(file);
     AssertThrow(in.good(),
                 ExcMessage("Cannot open " + file + " (" + entry + ")."));
