@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
 #include <sarcomere/io/mesh_field.h>
+#include <sarcomere/io/point_finder.h>
 #include <sarcomere/utilities/input.h>
 
 #include <array>
@@ -12,63 +13,6 @@
 
 namespace sarcomere
 {
-  namespace
-  {
-    // Points binned in cubes of side `bin` > `tolerance`: the point within
-    // the tolerance of a query lies in one of the 27 bins around it.
-    class PointFinder
-    {
-    public:
-      PointFinder(const std::vector<Point<3>> &points, const double tolerance)
-        : points(points)
-        , tolerance(tolerance)
-        , bin(4 * tolerance)
-      {
-        for (unsigned int i = 0; i < points.size(); ++i)
-          bins[key(points[i])].push_back(i);
-      }
-
-      // The index of the point nearest to `p` within the tolerance, or
-      // invalid_unsigned_int.
-      unsigned int
-      find(const Point<3> &p) const
-      {
-        const auto   k       = key(p);
-        unsigned int best    = numbers::invalid_unsigned_int;
-        double       nearest = tolerance;
-        for (int i = -1; i <= 1; ++i)
-          for (int j = -1; j <= 1; ++j)
-            for (int l = -1; l <= 1; ++l)
-              {
-                const auto found = bins.find({{k[0] + i, k[1] + j, k[2] + l}});
-                if (found != bins.end())
-                  for (const unsigned int n : found->second)
-                    if (points[n].distance(p) <= nearest)
-                      {
-                        nearest = points[n].distance(p);
-                        best    = n;
-                      }
-              }
-        return best;
-      }
-
-    private:
-      std::array<long long, 3>
-      key(const Point<3> &p) const
-      {
-        std::array<long long, 3> k;
-        for (unsigned int d = 0; d < 3; ++d)
-          k[d] = static_cast<long long>(std::floor(p[d] / bin));
-        return k;
-      }
-
-      const std::vector<Point<3>>                                  &points;
-      const double                                                  tolerance;
-      const double                                                  bin;
-      std::map<std::array<long long, 3>, std::vector<unsigned int>> bins;
-    };
-  } // namespace
-
   MeshField
   read_mesh_field(const std::string      &file,
                   const std::string      &file_entry,
@@ -133,6 +77,22 @@ namespace sarcomere
           if (used[v])
             {
               const unsigned int p = finder.find(vertices[v]);
+              // Coincident points of the file must agree: which one would
+              // be meant is unknown.
+              if (p != numbers::invalid_unsigned_int)
+                for (const unsigned int q : finder.find_all(vertices[v]))
+                  for (unsigned int c = 0; c < n_components; ++c)
+                    AssertThrow(array->values[n_components * q + c] ==
+                                  array->values[n_components * p + c],
+                                ExcMessage(
+                                  named + " has different values at points " +
+                                  std::to_string(std::min(p, q)) + " and " +
+                                  std::to_string(std::max(p, q)) +
+                                  " (counted from 0 in the file), which "
+                                  "coincide at vertex " +
+                                  std::to_string(v) + " " +
+                                  format_point(vertices[v]) +
+                                  " of the mesh: one point, one value."));
               AssertThrow(
                 p != numbers::invalid_unsigned_int,
                 ExcMessage(file + " (" + file_entry +

@@ -5,9 +5,11 @@
 #include <deal.II/base/exceptions.h>
 
 #include <sarcomere/io/field_file.h>
+#include <sarcomere/utilities/input_files.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -46,6 +48,14 @@ namespace sarcomere
       float64
     };
 
+    std::string
+    format_number(const double x)
+    {
+      std::ostringstream text;
+      text << x;
+      return text.str();
+    }
+
     const std::map<std::string, std::pair<NumberType, unsigned int>>
       number_types = {{"Int8", {NumberType::int8, 1}},
                       {"UInt8", {NumberType::uint8, 1}},
@@ -57,6 +67,9 @@ namespace sarcomere
                       {"UInt64", {NumberType::uint64, 8}},
                       {"Float32", {NumberType::float32, 4}},
                       {"Float64", {NumberType::float64, 8}}};
+
+    // What one byte of the file can become: zlib's largest ratio is 1032.
+    constexpr std::uint64_t max_expansion = 1100;
 
     class VtuReader
     {
@@ -72,10 +85,7 @@ namespace sarcomere
       [[noreturn]] void
       fail(const std::string &what) const
       {
-        AssertThrow(false,
-                    ExcMessage("Cannot read the VTU file " + file + ": " +
-                               what + "."));
-        std::abort();
+        fail_reading("VTU", file, what);
       }
 
       std::string
@@ -123,9 +133,14 @@ namespace sarcomere
     {
       const std::string value = attribute(node, name, "");
       char             *end   = nullptr;
-      const auto        n     = std::strtoull(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || value[0] == '-')
+      errno                   = 0;
+      const auto n            = std::strtoull(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || value[0] == '-' || errno == ERANGE)
         fail("the Piece's " + name + " '" + value + "' is not a count");
+      // Even compressed, a point or a cell takes some bytes of the file.
+      if (n > max_expansion * text.size())
+        fail("the Piece's " + name + " " + value + " is more than a file of " +
+             std::to_string(text.size()) + " bytes can hold");
       return n;
     }
 
@@ -224,7 +239,7 @@ namespace sarcomere
           need(position + size);
           const std::uint64_t expected =
             (b + 1 == n_blocks && last_size != 0) ? last_size : block_size;
-          if (expected > (std::uint64_t(1) << 36))
+          if (expected > max_expansion * size + 1024)
             fail(what + " has a corrupt compression header");
           std::string block(expected, '\0');
           uLongf      length = expected;
@@ -416,6 +431,9 @@ namespace sarcomere
                                                    close - underscore - 1);
           xml      = text.substr(0, tag_end + 1) + "</AppendedData></VTKFile>";
         }
+      if (nested_too_deep(xml))
+        fail("its XML elements nest more than " +
+             std::to_string(max_nesting_depth) + " deep");
       ptree tree;
       try
         {
@@ -529,12 +547,13 @@ namespace sarcomere
                      " refers to a point index that does not exist");
               cell.push_back(static_cast<unsigned int>(p));
             }
-          const unsigned int corners = volume_cell_corners(types[c]);
-          if (corners > 0 && cell.size() < corners)
-            fail("cell " + std::to_string(c) +
-                 " has too few points for its "
-                 "type");
-          result.cell_types.push_back(static_cast<unsigned int>(types[c]));
+          const double t = types[c];
+          if (!(t >= 0 && t <= 255 && t == std::floor(t)) ||
+              vtk_cell_dimension(t) < 0)
+            fail("cell " + std::to_string(c) + " has the type " +
+                 format_number(t) + ", which is no VTK cell type");
+          const unsigned int type = t;
+          result.cell_types.push_back(type);
           result.cells.push_back(std::move(cell));
           begin = static_cast<std::size_t>(end);
         }

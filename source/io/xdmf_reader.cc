@@ -8,13 +8,18 @@
 #include <deal.II/base/exceptions.h>
 
 #include <sarcomere/io/field_file.h>
+#include <sarcomere/utilities/input_files.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <boost/property_tree/ptree.hpp>
@@ -35,6 +40,60 @@ namespace sarcomere
                            {"Hexahedron_20", {25, 20}},
                            {"Hexahedron_27", {29, 27}}};
 
+    // HDF5 prints its errors to stderr unless told not to: silent while
+    // this lives (the reader says what is wrong), as before afterwards.
+    class SilenceHdf5
+    {
+    public:
+      SilenceHdf5()
+      {
+        H5Eget_auto2(H5E_DEFAULT, &function, &data);
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+      }
+      ~SilenceHdf5()
+      {
+        H5Eset_auto2(H5E_DEFAULT, function, data);
+      }
+      SilenceHdf5(const SilenceHdf5 &) = delete;
+      SilenceHdf5 &
+      operator=(const SilenceHdf5 &) = delete;
+
+    private:
+      H5E_auto2_t function = nullptr;
+      void       *data     = nullptr;
+    };
+
+    // The product of `dimensions`, or nothing if it overflows.
+    std::optional<std::size_t>
+    product(const std::vector<std::size_t> &dimensions)
+    {
+      std::size_t n = 1;
+      for (const std::size_t d : dimensions)
+        if (d != 0 && n > std::numeric_limits<std::size_t>::max() / d)
+          return std::nullopt;
+        else
+          n *= d;
+      return n;
+    }
+
+    // Dimensions without those of extent 1 ("N 1" is "N").
+    std::vector<std::size_t>
+    without_ones(std::vector<std::size_t> dimensions)
+    {
+      dimensions.erase(std::remove(dimensions.begin(), dimensions.end(), 1),
+                       dimensions.end());
+      return dimensions;
+    }
+
+    std::string
+    to_string(const std::vector<std::size_t> &dimensions)
+    {
+      std::string text;
+      for (const std::size_t d : dimensions)
+        text += (text.empty() ? "" : " ") + std::to_string(d);
+      return text;
+    }
+
     class XdmfReader
     {
     public:
@@ -50,10 +109,7 @@ namespace sarcomere
       [[noreturn]] void
       fail(const std::string &what) const
       {
-        AssertThrow(false,
-                    ExcMessage("Cannot read the XDMF file " + file + ": " +
-                               what + "."));
-        std::abort();
+        fail_reading("XDMF", file, what);
       }
 
       static std::string
@@ -93,8 +149,9 @@ namespace sarcomere
       std::error_code   code;
       if (!std::filesystem::is_regular_file(h5, code))
         fail(what + ": the HDF5 file " + h5.string() + " does not exist");
-      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors are ours to say
-      const hid_t h5_file =
+      const SilenceHdf5 silence; // the errors are ours to say
+      const std::size_t h5_size = std::filesystem::file_size(h5, code);
+      const hid_t       h5_file =
         H5Fopen(h5.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
       if (h5_file < 0)
         fail(what + ": " + h5.string() + " is not a readable HDF5 file");
@@ -111,12 +168,14 @@ namespace sarcomere
           const int            rank  = H5Sget_simple_extent_ndims(space);
           std::vector<hsize_t> dims(std::max(rank, 0));
           H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-          std::size_t n = 1;
-          for (const hsize_t d : dims)
-            n *= d;
-          if (rank < 0 || n > (std::size_t(1) << 34))
+          const std::optional<std::size_t> size =
+            product(std::vector<std::size_t>(dims.begin(), dims.end()));
+          // Even compressed, a number takes some bytes of the file (zlib's
+          // largest ratio is 1032).
+          const std::size_t n = size ? *size : 0;
+          if (rank < 0 || !size || n > 1100 * h5_size)
             problem = "the dataset " + dataset + " of " + h5.string() +
-                      " has an unreadable size";
+                      " has a size that the file cannot hold";
           else
             {
               values.resize(n);
@@ -160,17 +219,21 @@ namespace sarcomere
         while (words >> word)
           {
             char *end = nullptr;
+            errno     = 0;
             declared.push_back(std::strtoull(word.c_str(), &end, 10));
-            if (*end != '\0' || word[0] == '-')
+            if (*end != '\0' || word[0] == '-' || errno == ERANGE)
               fail(what + ": the DataItem Dimensions '" +
                    attribute(*item, "Dimensions") + "' are not counts");
           }
       }
       if (declared.empty())
         fail(what + ": the DataItem has no Dimensions");
-      std::size_t n = 1;
-      for (const std::size_t d : declared)
-        n *= d;
+      const std::optional<std::size_t> size = product(declared);
+      if (!size)
+        fail(what + ": the DataItem Dimensions '" +
+             attribute(*item, "Dimensions") +
+             "' make more numbers than a computer can hold");
+      const std::size_t n = *size;
 
       std::string format = attribute(*item, "Format");
       if (format.empty())
@@ -202,6 +265,13 @@ namespace sarcomere
         {
           std::vector<std::size_t> stored;
           values = read_hdf5(content, what, stored);
+          // (N, 3) is not (3, N): the shapes must agree, not only the sizes.
+          if (without_ones(stored) != without_ones(declared))
+            fail(what + ": the DataItem's Dimensions '" +
+                 attribute(*item, "Dimensions") +
+                 "' are not those of its "
+                 "HDF5 dataset " +
+                 content + " (" + to_string(stored) + ")");
         }
       else
         fail(what + ": DataItem Format = '" + format +
@@ -220,10 +290,16 @@ namespace sarcomere
       ptree tree;
       try
         {
-          std::ifstream in(file);
+          std::ifstream in(file, std::ios::binary);
           if (!in.good())
             fail("it cannot be opened");
-          boost::property_tree::read_xml(in, tree);
+          std::ostringstream text;
+          text << in.rdbuf();
+          if (nested_too_deep(text.str()))
+            fail("its XML elements nest more than " +
+                 std::to_string(max_nesting_depth) + " deep");
+          std::istringstream xml(text.str());
+          boost::property_tree::read_xml(xml, tree);
         }
       catch (const boost::property_tree::xml_parser_error &exc)
         {
@@ -296,6 +372,10 @@ namespace sarcomere
             for (unsigned int v = 0; v < nodes; ++v)
               {
                 const double p = connectivity[nodes * c + v];
+                if (p != std::floor(p))
+                  fail("cell " + std::to_string(c) +
+                       " of the Topology has a point index that is not an "
+                       "integer");
                 if (!(p >= 0 && p < result.points.size()))
                   fail("cell " + std::to_string(c) +
                        " of the Topology refers to a point that does not "

@@ -52,13 +52,29 @@ namespace sarcomere
   unsigned int
   volume_cell_corners(const unsigned int type);
 
+  // The dimension of cells of VTK type `type` (0 to 3), or -1 for a number
+  // that is no VTK cell type.
+  int
+  vtk_cell_dimension(const unsigned int type);
+
+  // Throws "Cannot read the FORMAT file FILE: WHAT." (FORMAT: VTU, XDMF).
+  [[noreturn]] void
+  fail_reading(const std::string &format,
+               const std::string &file,
+               const std::string &what);
+
   // Whether `file` names a .vtu or an .xdmf/.xmf file (by its extension).
   bool
   is_field_file(const std::string &file);
 
   // Reads a .vtu or .xdmf/.xmf file. Every error names the file and says
   // what is wrong: unreadable, not VTU or XDMF, truncated or malformed data,
-  // an unsupported encoding, a missing HDF5 file or dataset.
+  // an unsupported encoding, a missing HDF5 file or dataset, points that are
+  // not finite, two volume cells on the same corners, a triangle or
+  // quadrilateral that is no face of a volume cell. Coincident points
+  // (within 1e-6 of the shortest distance between two corners of a volume
+  // cell) are one point to the cells: the cells refer to the first of them;
+  // `points` and the point data keep them all.
   FieldFile
   read_field_file(const std::string &file);
 
