@@ -6,11 +6,13 @@
 #include <sarcomere/io/mesh_export.h>
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/solid.h>
+#include <sarcomere/utilities/input_files.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <new>
 #include <sstream>
@@ -35,7 +37,8 @@ namespace
     "  --print-parameters  print every entry with its default, pattern and\n"
     "                      documentation\n"
     "  --write-mesh F.vtu  write the scene's mesh, fibres, sheets, Td and\n"
-    "                      APD to F.vtu and exit (doc/inputs.md)\n"
+    "                      APD to the new file F.vtu and exit (an existing\n"
+    "                      F.vtu is never overwritten; doc/inputs.md)\n"
     "  --write-parameters FILE\n"
     "                      write a scene file with every entry at its\n"
     "                      default and its documentation as comments (an\n"
@@ -76,6 +79,47 @@ namespace
                                " (is the disk full?)."));
       }
   }
+
+  // Refuses a --write-mesh target that is not a new .vtu file: whatever
+  // the path names already (a file of any kind, one of the run's own
+  // `inputs`, a link, a device) is never replaced.
+  void
+  check_mesh_target(
+    const std::string                                      &file,
+    const std::vector<std::pair<std::string, std::string>> &inputs)
+  {
+    using namespace sarcomere;
+    const std::string option = "--write-mesh " + file;
+    AssertThrow(!file.empty(), ExcMessage("--write-mesh needs a file name."));
+    const auto extension = [&]() {
+      AssertThrow(file_extension(file) == ".vtu",
+                  ExcMessage(option +
+                             ": the mesh is written as VTK XML (.vtu) only; "
+                             "name a .vtu file."));
+    };
+    std::error_code code;
+    const auto      status = std::filesystem::symlink_status(file, code);
+    if (!std::filesystem::exists(status))
+      return extension();
+    for (const auto &[input, what] : inputs)
+      AssertThrow(input.empty() || !std::filesystem::exists(input, code) ||
+                    !std::filesystem::equivalent(file, input, code),
+                  ExcMessage(option + ": that is " + what +
+                             " of this run; it is never overwritten (choose "
+                             "another name)."));
+    AssertThrow(std::filesystem::is_regular_file(status),
+                ExcMessage(option + ": that " +
+                           (std::filesystem::is_symlink(status) ?
+                              "is a symbolic link" :
+                            std::filesystem::is_directory(status) ?
+                              "is a directory" :
+                              "exists and is not a regular file") +
+                           "; it is never replaced (choose another name)."));
+    AssertThrow(false,
+                ExcMessage(option +
+                           ": the file exists; it is never overwritten "
+                           "(choose another name)."));
+  }
 } // namespace
 
 int
@@ -87,6 +131,7 @@ main(int argc, char **argv)
   bool        resume = false;
   bool        quiet  = false;
   std::string mesh_file; // --write-mesh
+  bool        write_mesh = false;
   try
     {
       std::string              scene_file;
@@ -120,7 +165,8 @@ main(int argc, char **argv)
             {
               if (i + 1 >= argc)
                 throw std::runtime_error("--write-mesh needs a file name.");
-              mesh_file = argv[++i];
+              mesh_file  = argv[++i];
+              write_mesh = true;
             }
           else if (arg == "--quiet")
             quiet = true;
@@ -150,7 +196,36 @@ main(int argc, char **argv)
           std::cerr << usage;
           return 2;
         }
+      const std::vector<std::string> scene_files =
+        check_scene_files(scene_file);
+      if (file_extension(scene_file) != ".prm")
+        {
+          Scene            probe; // whose entries may be set and dropped
+          ParameterHandler prm;
+          probe.declare_parameters(prm);
+          check_structured_scene(scene_file, prm);
+        }
       scene.read(scene_file, overrides);
+      // A FIFO as the mesh would block the Gmsh reader (the readers of
+      // .vtu, .xdmf and text field files check for themselves).
+      if (scene.mesh.type == "gmsh" || scene.mesh.type == "file")
+        require_regular_file(scene.mesh.file_name, "Mesh/File name");
+      if (write_mesh)
+        {
+          std::vector<std::pair<std::string, std::string>> inputs = {
+            {scene_files[0], "the scene file"},
+            {scene.mesh.file_name, "the mesh file (Mesh/File name)"},
+            {scene.fibres.file, "the fibre file (Fibres/File name)"},
+            {scene.fibres.sheet_file,
+             "the sheet file (Fibres/Sheet file name)"},
+            {scene.activation.depolarization_time_file,
+             "the file of Activation/Depolarization time file"},
+            {scene.activation.action_potential_duration_file,
+             "the file of Activation/Action potential duration file"}};
+          for (std::size_t i = 1; i < scene_files.size(); ++i)
+            inputs.emplace_back(scene_files[i], "a file the scene includes");
+          check_mesh_target(mesh_file, inputs);
+        }
     }
   catch (const std::exception &exc)
     {
@@ -180,7 +255,7 @@ main(int argc, char **argv)
   };
   try
     {
-      if (!mesh_file.empty())
+      if (write_mesh)
         {
           if (rank == 0)
             export_mesh(scene, mesh_file);

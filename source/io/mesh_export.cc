@@ -128,40 +128,43 @@ namespace sarcomere
             boundary_ids.push_back(face->boundary_id());
           }
 
-    write_file_atomically(file, [&](std::ostream &out) {
-      out << std::setprecision(17);
-      out << "<?xml version=\"1.0\"?>\n"
-          << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-             "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-          << "  <UnstructuredGrid>\n"
-          << "    <Piece NumberOfPoints=\"" << n_vertices
-          << "\" NumberOfCells=\"" << cells.size() << "\">\n"
-          << "      <Points>\n";
-      std::vector<double> points;
-      for (const Point<3> &p : triangulation.get_vertices())
-        for (unsigned int d = 0; d < 3; ++d)
-          points.push_back(p[d]);
-      write_array(out, "Float64", "Points", 3, points);
-      out << "      </Points>\n      <Cells>\n";
-      std::vector<double> connectivity, offsets;
-      for (const auto &c : cells)
-        {
-          connectivity.insert(connectivity.end(), c.begin(), c.end());
-          offsets.push_back(connectivity.size());
-        }
-      write_array(out, "Int64", "connectivity", 1, connectivity);
-      write_array(out, "Int64", "offsets", 1, offsets);
-      write_array(out, "UInt8", "types", 1, types);
-      out << "      </Cells>\n      <PointData>\n";
-      write_array(out, "Float64", "fibres", 3, fibres);
-      write_array(out, "Float64", "sheets", 3, sheets);
-      write_array(out, "Float64", "depolarization_time", 1, Td);
-      write_array(out, "Float64", "action_potential_duration", 1, APD);
-      out << "      </PointData>\n      <CellData>\n";
-      write_array(out, "Int32", "material_id", 1, material_ids);
-      write_array(out, "Int32", "boundary_id", 1, boundary_ids);
-      out << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n"
-          << "</VTKFile>\n";
-    });
+    write_file_atomically(
+      file,
+      [&](std::ostream &out) {
+        out << std::setprecision(17);
+        out << "<?xml version=\"1.0\"?>\n"
+            << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+               "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+            << "  <UnstructuredGrid>\n"
+            << "    <Piece NumberOfPoints=\"" << n_vertices
+            << "\" NumberOfCells=\"" << cells.size() << "\">\n"
+            << "      <Points>\n";
+        std::vector<double> points;
+        for (const Point<3> &p : triangulation.get_vertices())
+          for (unsigned int d = 0; d < 3; ++d)
+            points.push_back(p[d]);
+        write_array(out, "Float64", "Points", 3, points);
+        out << "      </Points>\n      <Cells>\n";
+        std::vector<double> connectivity, offsets;
+        for (const auto &c : cells)
+          {
+            connectivity.insert(connectivity.end(), c.begin(), c.end());
+            offsets.push_back(connectivity.size());
+          }
+        write_array(out, "Int64", "connectivity", 1, connectivity);
+        write_array(out, "Int64", "offsets", 1, offsets);
+        write_array(out, "UInt8", "types", 1, types);
+        out << "      </Cells>\n      <PointData>\n";
+        write_array(out, "Float64", "fibres", 3, fibres);
+        write_array(out, "Float64", "sheets", 3, sheets);
+        write_array(out, "Float64", "depolarization_time", 1, Td);
+        write_array(out, "Float64", "action_potential_duration", 1, APD);
+        out << "      </PointData>\n      <CellData>\n";
+        write_array(out, "Int32", "material_id", 1, material_ids);
+        write_array(out, "Int32", "boundary_id", 1, boundary_ids);
+        out << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n"
+            << "</VTKFile>\n";
+      },
+      /*replace=*/false);
   }
 } // namespace sarcomere

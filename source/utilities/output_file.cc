@@ -9,7 +9,9 @@
 #include <fstream>
 
 #include <fcntl.h>
+#include <stdio.h> // renameat2
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace sarcomere
@@ -40,7 +42,8 @@ namespace sarcomere
 
   void
   write_file_atomically(const std::string                         &path,
-                        const std::function<void(std::ostream &)> &write)
+                        const std::function<void(std::ostream &)> &write,
+                        const bool                                 replace)
   {
     // A name of this process alone: concurrent writers never share it.
     const std::string temporary = path + ".tmp." + std::to_string(::getpid());
@@ -64,17 +67,36 @@ namespace sarcomere
         // archives through the stream's locale) is a failed write.
         ok = false;
       }
-    ok = ok && sync(temporary) &&
-         std::rename(temporary.c_str(), path.c_str()) == 0;
+    ok = ok && sync(temporary);
+    if (ok && replace)
+      ok = std::rename(temporary.c_str(), path.c_str()) == 0;
+    else if (ok)
+      {
+        // Create only: the rename fails if `path` exists, whatever it is;
+        // a file system without RENAME_NOREPLACE gets a hard link instead.
+        ok = ::renameat2(AT_FDCWD,
+                         temporary.c_str(),
+                         AT_FDCWD,
+                         path.c_str(),
+                         RENAME_NOREPLACE) == 0;
+        if (!ok && (errno == EINVAL || errno == ENOSYS))
+          ok = ::link(temporary.c_str(), path.c_str()) == 0;
+      }
     if (!ok)
       {
+        const bool        exists = errno == EEXIST;
         const std::string reason = system_error();
         std::remove(temporary.c_str());
+        AssertThrow(!exists,
+                    ExcMessage("Cannot write " + path +
+                               ": something of that name appeared meanwhile; "
+                               "it is left as it was."));
         AssertThrow(false,
                     ExcMessage("Cannot write " + path + reason +
                                " (is the disk full?); the earlier file, if "
                                "any, is unchanged."));
       }
+    std::remove(temporary.c_str()); // after a hard link
     const std::string folder =
       std::filesystem::path(path).parent_path().string();
     sync(folder.empty() ? "." : folder);
@@ -105,20 +127,56 @@ namespace sarcomere
 
   DirectoryLock::DirectoryLock(const std::string &directory)
   {
+    // The lock file is this run's own: created new, or the regular file an
+    // earlier run left; never a link (that would create a file anywhere),
+    // a FIFO or a device.
     const std::string path = directory + "/.sarcomere.lock";
-    descriptor             = ::open(path.c_str(), O_RDWR | O_CREAT, 0644);
-    AssertThrow(descriptor >= 0,
-                ExcMessage("Cannot write into Output/Directory " + directory +
-                           system_error() + "."));
+    const std::string name = "the lock file " + path + " (in Output/Directory)";
+    const auto        fail = [&](const std::string &problem) {
+      const int saved = errno;
+      if (descriptor >= 0)
+        ::close(descriptor);
+      descriptor = -1;
+      errno      = saved;
+      AssertThrow(false, ExcMessage("Cannot use " + name + ": " + problem));
+    };
+    struct stat status;
+    if (::lstat(path.c_str(), &status) == 0 && !S_ISREG(status.st_mode))
+      fail(std::string(S_ISLNK(status.st_mode) ? "it is a symbolic link" :
+                                                 "it is not a regular file") +
+           "; sarcomere does not follow or replace it: remove it.");
+    errno      = 0;
+    descriptor = ::open(path.c_str(),
+                        O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
+                        0644);
+    if (descriptor < 0 && errno == EEXIST)
+      descriptor =
+        ::open(path.c_str(), O_RDWR | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    if (descriptor < 0)
+      fail(errno == ELOOP ?
+             "it is a symbolic link; sarcomere does not follow "
+             "it: remove it." :
+           errno == EACCES || errno == EPERM || errno == EROFS ?
+             std::string("it cannot be created or opened for "
+                         "writing") +
+               system_error() + "." :
+             std::string("it cannot be opened") + system_error() + ".");
+    if (::fstat(descriptor, &status) != 0 || !S_ISREG(status.st_mode))
+      fail("it is not a regular file: remove it.");
     if (::flock(descriptor, LOCK_EX | LOCK_NB) != 0)
       {
-        ::close(descriptor);
-        descriptor = -1;
-        AssertThrow(false,
-                    ExcMessage("Another run is writing into Output/Directory " +
-                               directory +
-                               ": choose another folder or wait "
-                               "for it to end."));
+        if (errno == EWOULDBLOCK)
+          {
+            ::close(descriptor);
+            descriptor = -1;
+            AssertThrow(false,
+                        ExcMessage("Another run is writing into "
+                                   "Output/Directory " +
+                                   directory +
+                                   ": choose another folder or wait "
+                                   "for it to end."));
+          }
+        fail("it cannot be locked" + system_error() + ".");
       }
   }
 

@@ -17,7 +17,8 @@ namespace sarcomere
   // material_id (-1 on faces) and boundary_id (-1 on volume cells); point
   // data fibres, sheets, depolarization_time and action_potential_duration
   // at the vertices (of per-cell fibres and sheets, those of one cell at the
-  // vertex). Errors of the scene's fields name their entries.
+  // vertex). Errors of the scene's fields name their entries. An existing
+  // `file` is never replaced (the caller refuses one beforehand).
   void
   export_mesh(const Scene &scene, const std::string &file);
 } // namespace sarcomere

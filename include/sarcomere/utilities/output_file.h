@@ -12,10 +12,13 @@
 namespace sarcomere
 {
   // Writes `path` with `write`; throws naming `path` if anything fails, and
-  // then `path` is as it was before.
+  // then `path` is as it was before. Unless `replace`, an existing `path`
+  // of any kind (a file, a link, a device) is never replaced: the write
+  // fails instead.
   void
   write_file_atomically(const std::string                         &path,
-                        const std::function<void(std::ostream &)> &write);
+                        const std::function<void(std::ostream &)> &write,
+                        const bool replace = true);
 
   // Appends `text` to `path` and flushes it; throws naming `path` if the
   // write fails (the earlier content stays).
