@@ -4,6 +4,7 @@
 
 #include <sarcomere/output/output_parameters.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace sarcomere
@@ -132,6 +133,18 @@ namespace sarcomere
         AssertThrow(ok,
                     ExcMessage("Postprocessing/Points: '" + item +
                                "' is not of the form 'label: x, y, z'."));
+        // The label names CSV columns: no separator, quote or line break.
+        AssertThrow(std::none_of(parts[0].begin(),
+                                 parts[0].end(),
+                                 [](const unsigned char c) {
+                                   return c == ',' || c == '"' || c < 0x20 ||
+                                          c == 0x7f;
+                                 }),
+                    ExcMessage("Postprocessing/Points: the label '" + parts[0] +
+                               "' holds a comma, a quote or a control "
+                               "character (a line break, a tab); it names "
+                               "statistics.csv columns, which these would "
+                               "break."));
         for (unsigned int d = 0; d < 3; ++d)
           AssertThrow(std::isfinite(x[d]),
                       ExcMessage("Postprocessing/Points: the point '" +

@@ -7,9 +7,12 @@
 #include <sarcomere/solver/linear_solver.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <iostream>
 #include <map>
 
 #include <Amesos.h>
+#include <Amesos_Mumps.h>
 #include <Epetra_LinearProblem.h>
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
@@ -52,6 +55,52 @@ namespace sarcomere
           in += n;
         }
     }
+
+    // Memory the direct solver cannot get does not come with a smaller time
+    // step: the run stops at once, on every rank, with a message that says
+    // so. (A failed linear solve is a failed step to the nonlinear solver,
+    // which would retry with ever smaller steps.)
+    [[noreturn]] void
+    stop_out_of_memory(const MPI_Comm comm, const std::string &detail)
+    {
+      std::cerr << "sarcomere: error: out of memory in the direct solver ("
+                << detail
+                << "): the factorisation of the Jacobian needs more memory "
+                   "than this machine can give. Use Linear solver/Type = "
+                   "iterative, fewer MPI ranks per node, or a coarser mesh."
+                << std::endl;
+      if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
+        MPI_Abort(comm, 1);
+      std::exit(1);
+    }
+
+    // MUMPS's errors of memory it could not allocate (-13) or was not
+    // allowed or estimated enough of (INFOG(1), MUMPS users' guide), known
+    // to every rank after a phase: rank 0 stops the run.
+    void
+    stop_if_mumps_out_of_memory(Amesos_BaseSolver &solver,
+                                const MPI_Comm     comm,
+                                const char        *phase)
+    {
+      auto *mumps = dynamic_cast<Amesos_Mumps *>(&solver);
+      if (mumps == nullptr)
+        return;
+      const int  global = mumps->GetINFOG() ? mumps->GetINFOG()[0] : 0;
+      const int  local  = mumps->GetINFO() ? mumps->GetINFO()[0] : 0;
+      const int  code   = global < 0 ? global : local;
+      const bool memory = code == -8 || code == -9 || code == -11 ||
+                          code == -13 || code == -14 || code == -15 ||
+                          code == -17 || code == -19 || code == -20;
+      const int worst = dealii::Utilities::MPI::min(memory ? code : 0, comm);
+      if (worst == 0)
+        return;
+      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+        stop_out_of_memory(comm,
+                           "MUMPS error " + std::to_string(worst) + " in the " +
+                             phase);
+      MPI_Barrier(comm); // until rank 0 ends every rank
+      std::exit(1);
+    }
   } // namespace
 
   LinearSolver::LinearSolver(const LinearSolverParameters &parameters,
@@ -73,7 +122,7 @@ namespace sarcomere
                  n_dofs > parameters.direct_dof_limit);
     factorized = false;
     const unsigned int n_ranks =
-      Utilities::MPI::n_mpi_processes(discretisation.mpi_communicator);
+      dealii::Utilities::MPI::n_mpi_processes(discretisation.mpi_communicator);
     AssertThrow(iterative ||
                   parameters.direct_package != DirectSolverPackage::umfpack ||
                   n_ranks == 1,
@@ -119,7 +168,7 @@ namespace sarcomere
                                     pattern,
                                     d.zero_constraints,
                                     false,
-                                    Utilities::MPI::this_mpi_process(
+                                    dealii::Utilities::MPI::this_mpi_process(
                                       d.mpi_communicator));
     pattern.compress();
     monolithic.reinit(pattern);
@@ -150,7 +199,17 @@ namespace sarcomere
     if (iterative)
       build_preconditioner(J, pressure_mass);
     else
-      factorize_direct(J);
+      try
+        {
+          factorize_direct(J);
+        }
+      catch (const std::bad_alloc &)
+        {
+          stop_out_of_memory(discretisation.mpi_communicator,
+                             std::string(
+                               package_name(parameters.direct_package)) +
+                               ": an allocation failed");
+        }
     factorized = true;
   }
 
@@ -202,14 +261,19 @@ namespace sarcomere
     monolithic.compress(VectorOperation::insert);
     // The sparsity never changes: the symbolic factorisation (ordering and
     // analysis, on the first Jacobian's values) is done once.
+    const MPI_Comm comm = discretisation.mpi_communicator;
     if (!symbolic_done)
       {
-        AssertThrow(amesos->SymbolicFactorization() == 0,
+        const int status = amesos->SymbolicFactorization();
+        stop_if_mumps_out_of_memory(*amesos, comm, "analysis");
+        AssertThrow(status == 0,
                     ExcMessage("The symbolic factorisation of the Jacobian "
                                "failed."));
         symbolic_done = true;
       }
-    AssertThrow(amesos->NumericFactorization() == 0,
+    const int status = amesos->NumericFactorization();
+    stop_if_mumps_out_of_memory(*amesos, comm, "factorisation");
+    AssertThrow(status == 0,
                 ExcMessage(
                   std::string(package_name(parameters.direct_package)) +
                   ": the numerical factorisation of the Jacobian "
@@ -320,7 +384,11 @@ namespace sarcomere
             return 1;
           }
         flatten(b, mono_b.begin());
-        AssertThrow(amesos->Solve() == 0,
+        const int status = amesos->Solve();
+        stop_if_mumps_out_of_memory(*amesos,
+                                    discretisation.mpi_communicator,
+                                    "solve");
+        AssertThrow(status == 0,
                     ExcMessage("The direct solve with the factorised "
                                "Jacobian failed."));
         unflatten(mono_x.begin(), x);

@@ -171,6 +171,12 @@ namespace sarcomere
                 ExcMessage("Nonlinear solver/KINSOL/Solution strategy must be "
                            "newton or linesearch: the solver provides the "
                            "exact Jacobian."));
+    // KINSOL takes 0 for its default (200), not for no iteration at all.
+    AssertThrow(kinsol.maximum_non_linear_iterations > 0,
+                ExcMessage("Nonlinear solver/KINSOL/Maximum number of "
+                           "nonlinear iterations = 0: a step needs at least "
+                           "one Newton iteration (KINSOL would silently take "
+                           "its default of 200); set 1 or more."));
   }
 
   void
