@@ -581,7 +581,7 @@ main()
   // not failed steps halved until MUMPS aborts the process.
   {
     const std::string command =
-      "ulimit -v 1300000; timeout 600 " + std::string(SARCOMERE_EXECUTABLE) +
+      "ulimit -v 1300000; timeout 180 " + std::string(SARCOMERE_EXECUTABLE) +
       " case_good.prm --set \"Mesh/Subdivisions=24, 24, 24\" --set "
       "\"Linear solver/Type=direct\" --set Output/Directory=results_memory "
       "2>&1";
