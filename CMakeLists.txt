@@ -8,6 +8,20 @@ endif()
 if(NOT DEAL_II_WITH_SUNDIALS OR NOT DEAL_II_WITH_UMFPACK)
   message(FATAL_ERROR "sarcomere needs deal.II with SUNDIALS (KINSOL) and UMFPACK.")
 endif()
+# HDF5 reads the heavy data of .xdmf meshes and fields, zlib the compressed
+# binary arrays of .vtu files (doc/inputs.md).
+set(_missing)
+foreach(_feature HDF5 ZLIB)
+  if(NOT DEAL_II_WITH_${_feature})
+    list(APPEND _missing "DEAL_II_WITH_${_feature}")
+  endif()
+endforeach()
+if(_missing)
+  string(REPLACE ";" " and " _missing "${_missing}")
+  message(FATAL_ERROR "sarcomere needs deal.II with HDF5 (.xdmf files) and "
+          "zlib (compressed .vtu files), but the deal.II in ${deal.II_DIR} "
+          "was built without ${_missing}.")
+endif()
 
 # Release unless asked otherwise (deal.II's own default would be Debug).
 if(NOT CMAKE_BUILD_TYPE)
