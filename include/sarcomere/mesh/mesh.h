@@ -1,5 +1,7 @@
 // Meshes: the built-in box (hexahedra or tetrahedra), the truncated
-// ellipsoid, Gmsh files and .vtu/.xdmf files.
+// ellipsoid, Gmsh files and .vtu/.xdmf files. The entries are read in
+// mesh_parameters.cc, the memory estimate is memory_estimate.cc, the file
+// readers mesh_files.h and the cell check cell_check.h.
 #ifndef sarcomere_mesh_mesh_h
 #define sarcomere_mesh_mesh_h
 
