@@ -674,14 +674,6 @@ namespace sarcomere
 
 
 
-  BCSTimeScheme
-  BCSLaw::get_scheme() const
-  {
-    return scheme;
-  }
-
-
-
   BCSState
   BCSLaw::initial_state(const double stiffness,
                         const double tension,

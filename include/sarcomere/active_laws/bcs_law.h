@@ -166,9 +166,6 @@ namespace sarcomere
     const BCSParameters &
     get_parameters() const;
 
-    BCSTimeScheme
-    get_scheme() const;
-
   private:
     const BCSParameters parameters;
     const BCSTimeScheme scheme;

@@ -37,19 +37,14 @@ namespace sarcomere
       pvd_records = records;
     }
 
+  private:
     // A cell field: its name and number of components (1 or 3).
     struct CellField
     {
       std::string  name;
       unsigned int n_components;
     };
-    const std::vector<CellField> &
-    cell_fields() const
-    {
-      return fields;
-    }
 
-  private:
     const SolverAccess                         &access;
     std::vector<CellField>                      fields;
     unsigned int                                n_values = 0; // per cell
