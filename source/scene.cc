@@ -3,6 +3,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <sarcomere/scene.h>
+#include <sarcomere/utilities/mpi_job.h>
 
 #include <filesystem>
 #include <fstream>
@@ -50,9 +51,11 @@ namespace sarcomere
                            "set Postprocessing/Cavity boundary ids (and "
                            "Cavity base point)."));
 
-    // Refuse a generated mesh too large for the memory before anything is
-    // allocated (a Gmsh file is checked when it has been read).
+    // Check a generated mesh against the memory before anything is
+    // allocated (a mesh file is checked when it has been read), counting
+    // every rank of the job (MPI is not started yet).
     mesh.finite_element_degree = finite_element.degree;
+    mesh.n_mpi_ranks           = mpi_job_size();
     // Type = automatic turns iterative long before the direct solver's
     // fill-in outgrows the memory.
     mesh.direct_solver = linear_solver.type == LinearSolverType::direct;

@@ -285,22 +285,25 @@ main()
   run_case("twisted hexahedron",
            good_scene,
            gmsh + "--set \"Mesh/File name=twisted.msh\"");
+  // Meshes too large for the memory of any machine, refused with Mesh/Memory
+  // check = error (the default warns and runs; tests/memory_check.cc).
+  const std::string memory_error = "--set \"Mesh/Memory check=error\" ";
   run_case("box too large for the memory",
            good_scene,
-           "--set \"Mesh/Subdivisions=10000, 10000, 10000\"");
+           memory_error + "--set \"Mesh/Subdivisions=10000, 10000, 10000\"");
   run_case("refinements too many for the memory",
            good_scene,
-           "--set \"Mesh/Global refinements=8\"");
+           memory_error + "--set \"Mesh/Global refinements=8\"");
   run_case("ellipsoid too large for the memory",
            good_scene,
-           "--set \"Mesh/Type=truncated ellipsoid\" "
-           "--set \"Mesh/Ellipsoid transmural cells=64\" "
-           "--set \"Mesh/Ellipsoid surface refinements=6\"");
-  run_case(
-    "Gmsh mesh refined beyond the memory",
-    good_scene,
-    gmsh +
-      "--set \"Mesh/File name=two_hexahedra.msh\" --set \"Mesh/Global refinements=8\"");
+           memory_error + "--set \"Mesh/Type=truncated ellipsoid\" "
+                          "--set \"Mesh/Ellipsoid transmural cells=64\" "
+                          "--set \"Mesh/Ellipsoid surface refinements=6\"");
+  run_case("Gmsh mesh refined beyond the memory",
+           good_scene,
+           gmsh + memory_error +
+             "--set \"Mesh/File name=two_hexahedra.msh\" --set \"Mesh/Global "
+             "refinements=8\"");
 
   // Boundary conditions and postprocessing.
   run_case("repeated Dirichlet boundary id",

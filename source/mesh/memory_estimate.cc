@@ -1,9 +1,11 @@
 #include <deal.II/base/exceptions.h>
 
 #include <sarcomere/mesh/mesh.h>
+#include <sarcomere/utilities/mpi_job.h>
 
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 #include <unistd.h>
@@ -46,12 +48,29 @@ namespace sarcomere
     // vertices, about a sixth of that per cell. The fill-in of the direct
     // solver grows faster than the number of cells, so these per-cell
     // figures, taken from small runs, are lower bounds for larger meshes:
-    // a mesh refused with them cannot fit.
+    // a mesh warned about with them cannot fit.
     // Without fill-in (FGMRES and AMG) the Jacobian, the AMG hierarchy and
     // the quadrature-point history take about a fifth of that.
     const double hexahedron =
       (degree >= 2 ? 0.8e6 : 1.0e5) * (direct ? 1. : 0.2);
     return simplex ? hexahedron / 6 : hexahedron;
+  }
+
+  double
+  estimated_job_memory(const double       n_cells,
+                       const unsigned int n_ranks,
+                       const unsigned int degree,
+                       const bool         simplex,
+                       const bool         direct)
+  {
+    // Each rank: n_cells / n_ranks cells and its overhead. A rank's peak
+    // resident memory on a 2-cell box is 180 MB, with 1 and with 2 ranks
+    // (mostly libraries, which ranks on one machine share); on larger
+    // meshes it grows with the mesh and the ghost cells that every rank
+    // holds (2 ranks took 2.5 GB more than 1 at 1.1M DoFs,
+    // doc/performance.md).
+    return n_cells * estimated_bytes_per_cell(degree, simplex, direct) +
+           n_ranks * bytes_per_rank;
   }
 
   double
@@ -77,23 +96,40 @@ namespace sarcomere
                                const bool         simplex,
                                const std::string &what) const
   {
-    if (finite_element_degree == 0)
+    if (finite_element_degree == 0 || memory_check == MemoryCheck::off)
       return;
     const double per_cell =
       estimated_bytes_per_cell(finite_element_degree, simplex, direct_solver);
-    const double needed = n_cells * per_cell;
-    const double memory = physical_memory();
+    const double needed = estimated_job_memory(
+      n_cells, n_mpi_ranks, finite_element_degree, simplex, direct_solver);
+    const double memory = memory_limit > 0 ? memory_limit : physical_memory();
     if (needed <= memory)
       return;
     std::ostringstream message;
     message << std::setprecision(3) << what << " make " << n_cells
             << (simplex ? " tetrahedra" : " hexahedra")
             << ": a solve with Finite element/Polynomial degree = "
-            << finite_element_degree << " needs at least about "
-            << per_cell / 1e3 << " kB per cell, " << needed / 1e9
-            << " GB in all, but this machine has " << memory / 1e9
-            << " GB of memory. Use a coarser mesh.";
-    AssertThrow(false, ExcMessage(message.str()));
+            << finite_element_degree << " on " << n_mpi_ranks << " MPI rank"
+            << (n_mpi_ranks == 1 ? "" : "s") << " needs at least about "
+            << needed / 1e9 << " GB (" << per_cell / 1e3 << " kB per cell and "
+            << bytes_per_rank / 1e6 << " MB per rank), but "
+            << (memory_limit > 0 ? "Mesh/Memory limit is " :
+                                   "this machine has ")
+            << memory / 1e9 << " GB";
+    if (memory_check == MemoryCheck::error)
+      AssertThrow(false,
+                  ExcMessage(message.str() +
+                             ". Use a coarser mesh, or set Mesh/Memory check "
+                             "= warn (now error) to run anyway."));
+    // Once per scene (the scene and make_mesh() both check a generated
+    // mesh), and once per job.
+    if (!memory_warning_printed && mpi_job_rank() == 0)
+      std::cerr << "sarcomere: warning: " << message.str()
+                << ". The run goes on and may run out of memory "
+                   "(Mesh/Memory check = error stops it, off silences "
+                   "this)."
+                << std::endl;
+    memory_warning_printed = true;
   }
 
   void

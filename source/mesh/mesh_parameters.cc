@@ -5,6 +5,7 @@
 #include <sarcomere/utilities/input.h>
 
 #include <cmath>
+#include <string>
 
 namespace sarcomere
 {
@@ -93,6 +94,30 @@ namespace sarcomere
                         Patterns::Integer(0, 6),
                         "Refinements along the wall only: 4 * 2^n cells "
                         "around the circumference [-].");
+      prm.declare_entry(
+        "Memory check",
+        "warn",
+        Patterns::Selection("warn|error|off"),
+        "What to do when the estimated memory of the solve exceeds the "
+        "memory (Memory limit, or the machine's): warn: one warning on "
+        "stderr, and the run goes on (it may run out of memory); error: "
+        "stop with an error before the mesh is refined; off: no check. "
+        "The estimate is a lower bound for the whole job on one machine, "
+        "cells x bytes per cell + MPI ranks x " +
+          std::to_string(static_cast<int>(bytes_per_rank / 1e6)) +
+          " MB: each rank holds its share of the cells and an overhead of "
+          "its own (libraries, the mesh every rank holds). The cells are "
+          "counted after Global refinements; bytes per cell: 100 kB for Q1 "
+          "hexahedra and 800 kB for Q2 with Linear solver/Type = direct, a "
+          "fifth of that otherwise, tetrahedra a sixth of the hexahedra's "
+          "(doc/solvers.md).");
+      prm.declare_entry("Memory limit",
+                        "0",
+                        Patterns::Double(0),
+                        "The memory the estimate of Memory check is "
+                        "compared with [GB]; 0: the physical memory of "
+                        "the machine, or the limit of its control group "
+                        "(container) if lower.");
       prm.declare_entry("Scaling",
                         "1",
                         Patterns::Double(0, Patterns::Double::max_double_value),
@@ -128,9 +153,14 @@ namespace sarcomere
       material_id_array = prm.get("Material id array");
       if (!file_name.empty())
         file_name = resolve_path(scene_directory, file_name);
-      global_refinements = prm.get_integer("Global refinements");
-      distortion         = prm.get_double("Distortion");
-      scaling            = prm.get_double("Scaling");
+      const std::string check = prm.get("Memory check");
+      memory_check            = check == "error" ? MemoryCheck::error :
+                                check == "off"   ? MemoryCheck::off :
+                                                   MemoryCheck::warn;
+      memory_limit            = prm.get_double("Memory limit") * 1e9;
+      global_refinements      = prm.get_integer("Global refinements");
+      distortion              = prm.get_double("Distortion");
+      scaling                 = prm.get_double("Scaling");
       AssertThrow(scaling > 0, ExcMessage("Mesh/Scaling must be > 0."));
       const auto endo = Utilities::string_to_double(
         Utilities::split_string_list(prm.get("Ellipsoid endocardial radii")));

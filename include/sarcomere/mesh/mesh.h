@@ -18,6 +18,15 @@ namespace sarcomere
 {
   using namespace dealii;
 
+  // What check_memory() does with a mesh whose estimate exceeds the
+  // memory: Mesh/Memory check.
+  enum class MemoryCheck
+  {
+    warn,  // a warning on stderr, once; the run goes on
+    error, // an error naming the entry
+    off    // no check
+  };
+
   struct MeshParameters
   {
     std::string
@@ -40,17 +49,26 @@ namespace sarcomere
     // Only the direct solver may be used (Linear solver/Type = direct): its
     // fill-in sets the memory estimate. Set by the scene.
     bool direct_solver = true;
+    // The MPI ranks of the job, all counted on this machine (mpi_job_size()).
+    // Set by the scene.
+    unsigned int n_mpi_ranks  = 1;
+    MemoryCheck  memory_check = MemoryCheck::warn; // Mesh/Memory check
+    // Mesh/Memory limit [bytes]; 0: physical_memory().
+    double memory_limit = 0;
+    // The warning of check_memory() was printed (it is printed once).
+    mutable bool memory_warning_printed = false;
 
     // The number of active cells the entries make (before the mesh is
     // built), or -1 for a Gmsh file, whose cells are known after reading.
     double
     estimated_cells() const;
 
-    // Refuses a mesh of `n_cells` active cells (tetrahedra if `simplex`)
-    // whose solve cannot fit into the memory of this machine: n_cells times
-    // estimated_bytes_per_cell() above physical_memory(). The message names
-    // `what`, where the cells come from, e.g. "Mesh/Subdivisions = 10, 10,
-    // 10".
+    // Warns about (on stderr, once, from rank 0), or with Memory check =
+    // error refuses, a mesh of `n_cells` active cells (tetrahedra if
+    // `simplex`) whose solve cannot fit into the memory of this machine:
+    // estimated_job_memory() above memory_limit or physical_memory(). The
+    // message names `what`, where the cells come from, e.g.
+    // "Mesh/Subdivisions = 10, 10, 10", the estimate and the memory.
     void
     check_memory(const double       n_cells,
                  const bool         simplex,
@@ -79,8 +97,8 @@ namespace sarcomere
   // (Q1 or P1) map at its vertices and Gauss points: an inverted or twisted
   // cell of a Gmsh file, of the ellipsoid or after Mesh/Distortion is an
   // error naming the file or entry and the cell. A mesh too large for the
-  // memory of the machine (MeshParameters::check_memory()) is refused
-  // before it is refined.
+  // memory of the machine (MeshParameters::check_memory()) is warned about
+  // or refused before it is refined.
   void
   make_mesh(const MeshParameters &parameters, Triangulation<3> &triangulation);
 
@@ -91,6 +109,20 @@ namespace sarcomere
   estimated_bytes_per_cell(const unsigned int degree,
                            const bool         simplex,
                            const bool         direct = true);
+
+  // A lower bound of the memory of a whole job on one machine [bytes]:
+  // each of its `n_ranks` ranks holds its share of the `n_cells` cells and
+  // the per-rank overhead (the libraries, the replicated mesh),
+  //   n_cells * estimated_bytes_per_cell() + n_ranks * bytes_per_rank.
+  double
+  estimated_job_memory(const double       n_cells,
+                       const unsigned int n_ranks,
+                       const unsigned int degree,
+                       const bool         simplex,
+                       const bool         direct = true);
+
+  // The resident memory of one rank before its share of the mesh [bytes].
+  constexpr double bytes_per_rank = 2e8;
 
   // The memory this process may use [bytes]: the physical memory, or the
   // control group's limit if lower.
