@@ -6,6 +6,7 @@
 #include <sarcomere/io/field_file.h>
 #include <sarcomere/mesh/mesh_files.h>
 #include <sarcomere/utilities/input.h>
+#include <sarcomere/utilities/input_files.h>
 
 #include <algorithm>
 #include <cmath>
@@ -182,6 +183,8 @@ namespace sarcomere
   read_gmsh_file(const MeshParameters &parameters,
                  Triangulation<3>     &triangulation)
   {
+    // A FIFO or a device would block the reader.
+    require_regular_file(parameters.file_name, "Mesh/File name");
     std::ifstream in(parameters.file_name);
     AssertThrow(in.good(),
                 ExcMessage("Cannot open the mesh file " + parameters.file_name +

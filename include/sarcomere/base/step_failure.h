@@ -6,6 +6,7 @@
 #ifndef sarcomere_base_step_failure_h
 #define sarcomere_base_step_failure_h
 
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,31 @@ namespace sarcomere
   public:
     using std::runtime_error::runtime_error;
   };
+
+  // Runs a call of the linear solver, `f`: its failure (a singular matrix,
+  // FGMRES that does not converge) becomes a StepFailure; running out of
+  // memory stays what it is.
+  template <typename Function>
+  auto
+  linear_solver_step(const Function &f)
+  {
+    try
+      {
+        return f();
+      }
+    catch (const StepFailure &)
+      {
+        throw;
+      }
+    catch (const std::bad_alloc &)
+      {
+        throw;
+      }
+    catch (const std::exception &exc)
+      {
+        throw StepFailure(std::string("linear solver: ") + exc.what());
+      }
+  }
 } // namespace sarcomere
 
 #endif

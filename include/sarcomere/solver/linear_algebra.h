@@ -9,6 +9,8 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <cmath>
+
 namespace sarcomere
 {
   using namespace dealii;
@@ -17,6 +19,14 @@ namespace sarcomere
   // plus ghost entries (for evaluation on the locally owned cells).
   using VectorType = TrilinosWrappers::MPI::BlockVector;
   using MatrixType = TrilinosWrappers::BlockSparseMatrix;
+
+  // Whether every entry of v is finite: the max-norm skips NaN, the 2-norm
+  // does not.
+  inline bool
+  is_finite(const VectorType &v)
+  {
+    return std::isfinite(v.l2_norm());
+  }
 } // namespace sarcomere
 
 #endif
