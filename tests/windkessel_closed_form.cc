@@ -6,7 +6,8 @@
 // - Half-sine ejection Q = Q0 sin(w t) followed by a closed valve (Q = 0),
 //   with the step-mean flow (what a ventricle's -(V_{n+1} - V_n)/dt
 //   delivers): second order in dt.
-#include <sarcomere/circulation/windkessel.h>
+#include <sarcomere/couplings/windkessel.h>
+#include <sarcomere/utilities/units.h>
 
 #include <cmath>
 #include <vector>
@@ -17,8 +18,8 @@ using namespace sarcomere;
 
 namespace
 {
-  constexpr double mmHg = 133.322387415;
-  constexpr double mL   = 1e-6;
+  using units::mL;
+  using units::mmHg;
 
   const WindkesselParameters parameters{0.045 * mmHg / mL,
                                         0.90 * mmHg / mL,

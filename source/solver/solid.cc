@@ -10,6 +10,7 @@
 #include <sarcomere/utilities/input.h>
 
 #include <iomanip>
+#include <sstream>
 
 namespace sarcomere
 {
@@ -287,7 +288,11 @@ namespace sarcomere
             directory.write_checkpoint(c);
           }
       }
-    report->print_summary(pcout.get_stream(), step, n_newton);
+    // Every rank takes part in the collective measurements of the summary;
+    // the first prints it.
+    std::ostringstream summary;
+    report->print_summary(summary, step, n_newton);
+    pcout << summary.str();
     if (scene.output.print_timing)
       pcout << "  wall time " << std::setprecision(3) << wall_clock.wall_time()
             << " s" << std::endl;
