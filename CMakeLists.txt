@@ -32,10 +32,16 @@ deal_ii_initialize_cached_variables()
 project(sarcomere VERSION 0.1.0 LANGUAGES CXX)
 include(GNUInstallDirs)
 
+# ccache caches translation units that use a precompiled header only when
+# told to be sloppy about #defines and time macros (ccache(1),
+# "Precompiled headers").
+# A launcher given on the command line wins.
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=pch_defines,time_macros ${CCACHE_PROGRAM})
 endif()
+include(cmake/precompiled_headers.cmake)
 
 file(GLOB_RECURSE SARCOMERE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM SARCOMERE_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
@@ -43,12 +49,24 @@ list(REMOVE_ITEM SARCOMERE_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
 # The library, installed as libsarcomere_lib and exported as
 # sarcomere::sarcomere (cmake/sarcomereConfig.cmake.in).
 add_library(sarcomere_lib SHARED ${SARCOMERE_SOURCES})
+# A unity build compiles the sources in batches of eight, each batch one
+# translation unit: half the fresh build time, at the price of rebuilding
+# the batch of an edited source. -DSARCOMERE_UNITY_BUILD=OFF compiles each
+# source on its own (scripts/check_debug.sh does, so that a source that
+# misses an include is found). linear_solver.cc stays out: a header of
+# Trilinos' ML says "using namespace Teuchos", whose Utilities then clash
+# with deal.II's in the sources after it.
+option(SARCOMERE_UNITY_BUILD "Compile the library's sources in batches" ON)
+set_target_properties(sarcomere_lib PROPERTIES
+  UNITY_BUILD ${SARCOMERE_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/source/solver/linear_solver.cc
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_target_properties(sarcomere_lib PROPERTIES EXPORT_NAME sarcomere)
 target_include_directories(sarcomere_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_options(sarcomere_lib PRIVATE -Wall -Wextra)
-deal_ii_setup_target(sarcomere_lib)
+sarcomere_setup_target(sarcomere_lib)
 # deal_ii_setup_target makes deal.II's flags and definitions (of this build
 # type) public; a program that uses the installed library sets its own with
 # deal_ii_setup_target, so they stay inside this build tree. The link to
@@ -64,7 +82,7 @@ endforeach()
 add_executable(sarcomere ${CMAKE_SOURCE_DIR}/source/main.cc)
 target_link_libraries(sarcomere sarcomere_lib)
 target_compile_options(sarcomere PRIVATE -Wall -Wextra)
-deal_ii_setup_target(sarcomere)
+sarcomere_setup_target(sarcomere)
 
 # The parameter reference, regenerated with every build of the executable;
 # the test parameter_reference checks that doc/parameters.md matches it.
@@ -115,9 +133,36 @@ enable_testing()
 add_subdirectory(tests)
 add_subdirectory(benchmarks)
 
+# The header check: one translation unit per header of include/sarcomere
+# that includes it twice (the include guard) and nothing else, without the
+# precompiled header and unoptimised, so that a header that misses an include
+# fails to compile. Not built by default: the test installed_headers builds
+# it (tests/installed_headers.cmake).
+file(GLOB_RECURSE SARCOMERE_HEADERS CONFIGURE_DEPENDS
+     RELATIVE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/include/sarcomere/*.h)
+set(_header_sources)
+foreach(_header ${SARCOMERE_HEADERS})
+  string(REGEX REPLACE "[/.]" "_" _name ${_header})
+  set(_source ${CMAKE_BINARY_DIR}/installed_headers/${_name}.cc)
+  # Written once: a new time stamp would rebuild it.
+  if(NOT EXISTS ${_source})
+    file(WRITE ${_source} "#include <${_header}>\n#include <${_header}>\n")
+  endif()
+  list(APPEND _header_sources ${_source})
+endforeach()
+add_library(installed_headers OBJECT EXCLUDE_FROM_ALL ${_header_sources})
+target_include_directories(installed_headers PRIVATE ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(installed_headers)
+target_compile_definitions(installed_headers PRIVATE OMPI_SKIP_MPICXX
+                                                     MPICH_SKIP_MPICXX)
+target_compile_options(installed_headers PRIVATE -O0 -g0)
+
 # The installed package: examples/bcs_at_a_point built against a fresh
-# install and its output compared (tests/install_package.cmake); every
-# installed header compiles on its own (tests/installed_headers.cmake).
+# install and its output compared (tests/install_package.cmake); the
+# installed headers are those of include/, and each compiles on its own
+# (tests/installed_headers.cmake). The header check compiles 59 translation
+# units (four minutes on two cores): it carries the label header_check, which
+# the test suite of scripts/setup.sh leaves to CI (.ci/run).
 foreach(_test install_package installed_headers)
   add_test(NAME ${_test}
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
@@ -127,10 +172,9 @@ foreach(_test install_package installed_headers)
                    -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
                    -P ${CMAKE_SOURCE_DIR}/tests/${_test}.cmake)
 endforeach()
-# installed_headers compiles 38 translation units, one per core (ccache
-# makes a second run fast).
 set_tests_properties(install_package PROPERTIES TIMEOUT 900)
-set_tests_properties(installed_headers PROPERTIES TIMEOUT 3600)
+set_tests_properties(installed_headers PROPERTIES TIMEOUT 1800
+                     LABELS header_check)
 
 # scripts/plot_statistics.py on a run of the cube twitch, with Debian's
 # python3 (which has matplotlib).

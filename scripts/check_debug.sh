@@ -31,7 +31,8 @@ if [ ! -f "$build/CMakeCache.txt" ] && command -v ninja >/dev/null; then
 fi
 
 start=$SECONDS
-cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Debug >/dev/null
+cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Debug \
+  -DSARCOMERE_UNITY_BUILD=OFF >/dev/null
 # The test programs are EXCLUDE_FROM_ALL targets of deal.II's
 # DEAL_II_PICKUP_TESTS, named tests.NAME.debug; a scene (NAME.prm) runs the
 # executable.

@@ -10,6 +10,34 @@ add_compile_definitions(SARCOMERE_EXECUTABLE="$<TARGET_FILE:sarcomere>"
 set(DEAL_II_MPIEXEC_PREFLAGS ${DEAL_II_MPIEXEC_PREFLAGS} --oversubscribe)
 deal_ii_pickup_tests()
 
+
+# The test programs are compiled as the library is (deal_ii_pickup_tests has
+# called deal_ii_setup_target).
+get_property(_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+foreach(_target ${_targets})
+  get_target_property(_type ${_target} TYPE)
+  if(_type STREQUAL "EXECUTABLE")
+    sarcomere_compile_options(${_target})
+    # The guard file deal.II adds to each test program is empty: no
+    # precompiled header to load for it.
+    get_target_property(_sources ${_target} SOURCES)
+    foreach(_source ${_sources})
+      if(_source MATCHES "interrupt_guard.cc$")
+        set_source_files_properties(${_source} PROPERTIES
+                                    SKIP_PRECOMPILE_HEADERS ON)
+      endif()
+    endforeach()
+  endif()
+endforeach()
+
+# A process that starts MPI on its own (every test program and most runs of
+# sarcomere in the tests) takes 0.4 s in OpenMPI's start-up unless told that
+# it is alone and that shared memory is all it needs; the tests start about
+# 300 such processes. mpirun's runs use the same transport.
+get_property(_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${_tests} PROPERTIES ENVIRONMENT
+  "OMPI_MCA_ess_singleton_isolated=1;OMPI_MCA_pml=ob1;OMPI_MCA_btl=self,vader")
+
 # doc/parameters.md must be the reference the build writes.
 add_test(NAME parameter_reference
          COMMAND ${CMAKE_COMMAND} -E compare_files

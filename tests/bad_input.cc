@@ -381,7 +381,7 @@ main()
            good_scene,
            "--quiet --set Output/Directory=nan_load "
            "--set \"Boundary conditions/Pressure=0.01*t + "
-           "0*sqrt(abs(t-0.5503)-0.0002)\" "
+           "0*sqrt(abs(t-0.0501)-0.0002)\" "
            "--set \"Time/Time step=0.0005\" --set \"Time/End time=0.6\"");
   {
     const std::string rows = read_file("nan_load/statistics.csv");

@@ -1,9 +1,12 @@
 # Every installed header compiles on its own (cmake -P script, run by the
-# test installed_headers): installs the build tree BUILD_DIR into the fresh
-# prefix BUILD_DIR/install-test-headers, checks that it holds every header of
-# include/sarcomere, and builds, against that prefix only, one translation
-# unit per header that includes it twice (the include guard) and nothing
-# else. Arguments: -DSOURCE_DIR= -DBUILD_DIR= -DBUILD_TYPE=
+# test installed_headers):
+# 1. installs the build tree BUILD_DIR into the fresh prefix
+#    BUILD_DIR/install-test-headers and checks that it holds the headers of
+#    include/sarcomere, every one and unchanged;
+# 2. builds the target installed_headers of BUILD_DIR: one translation unit
+#    per header that includes it twice (the include guard) and nothing else
+#    (CMakeLists.txt), one compiler per core.
+# Arguments: -DSOURCE_DIR= -DBUILD_DIR=
 cmake_minimum_required(VERSION 3.13.4)
 
 function(run)
@@ -16,8 +19,7 @@ function(run)
 endfunction()
 
 set(prefix ${BUILD_DIR}/install-test-headers)
-set(project ${BUILD_DIR}/install-test-headers-build)
-file(REMOVE_RECURSE ${prefix} ${project})
+file(REMOVE_RECURSE ${prefix})
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 
 file(GLOB_RECURSE source_headers RELATIVE ${SOURCE_DIR}/include
@@ -30,31 +32,21 @@ if(NOT headers STREQUAL source_headers OR NOT headers)
   message(FATAL_ERROR "installed headers:\n${headers}\n"
                       "differ from include/:\n${source_headers}")
 endif()
-
-set(sources)
 foreach(header ${headers})
+  file(SHA256 ${prefix}/include/${header} installed)
+  file(SHA256 ${SOURCE_DIR}/include/${header} source)
+  if(NOT installed STREQUAL source)
+    message(FATAL_ERROR "installed ${header} differs from include/${header}")
+  endif()
   string(REGEX REPLACE "[/.]" "_" name ${header})
-  file(WRITE ${project}/${name}.cc
-       "#include <${header}>\n#include <${header}>\n")
-  list(APPEND sources ${name}.cc)
+  if(NOT EXISTS ${BUILD_DIR}/installed_headers/${name}.cc)
+    message(FATAL_ERROR "the header check has no translation unit for "
+                        "${header}: run cmake on ${BUILD_DIR} again")
+  endif()
 endforeach()
-file(WRITE ${project}/CMakeLists.txt "
-cmake_minimum_required(VERSION 3.13.4)
-project(installed_headers CXX)
-find_package(sarcomere REQUIRED)
-find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER \${CCACHE_PROGRAM})
-endif()
-add_library(installed_headers OBJECT ${sources})
-target_link_libraries(installed_headers sarcomere::sarcomere)
-deal_ii_setup_target(installed_headers)
-")
-run(${CMAKE_COMMAND} -S ${project} -B ${project}/build
-    -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_PREFIX_PATH=${prefix}
-    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
-# One compiler per core: the translation units are independent.
+
 cmake_host_system_information(RESULT n_cores QUERY NUMBER_OF_LOGICAL_CORES)
-run(${CMAKE_COMMAND} --build ${project}/build --parallel ${n_cores})
+run(${CMAKE_COMMAND} --build ${BUILD_DIR} --target installed_headers
+    --parallel ${n_cores})
 list(LENGTH headers n_headers)
 message(STATUS "${n_headers} installed headers compile on their own")

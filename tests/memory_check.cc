@@ -90,6 +90,9 @@ main()
   run_case("negative limit", "--set \"Mesh/Memory limit=-1\"");
 
   // The cells of mesh files are counted once the file is read.
+  // --write-mesh refuses to replace a file: the box of an earlier run of
+  // this test goes first.
+  std::remove("box.vtu");
   std::string output;
   deallog << "export: exit status "
           << run_sarcomere("case.prm --write-mesh box.vtu", output)

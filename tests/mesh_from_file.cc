@@ -47,6 +47,10 @@ main()
   LogInitializer    log(6, /*with_mpi=*/false);
   const std::string cwd = std::filesystem::current_path().string();
 
+  // --write-mesh refuses to replace a file: those of an earlier run of this
+  // test go first.
+  std::filesystem::remove("first.vtu");
+  std::filesystem::remove("second.vtu");
   std::string output;
   int status = run_sarcomere(scene + "run --write-mesh first.vtu", output);
   deallog << "export: exit status " << status << ", " << piece("first.vtu")

@@ -1,6 +1,8 @@
 // Serial = parallel: scenes run on one process and with `mpirun -np 2`
-// give the same statistics.csv (a heartbeat with its coupled cavity among
-// them, with the direct and the iterative solver). Every physical column (time,
+// give the same statistics.csv (Land's Problem 2 with the direct and the
+// iterative solver, the beam's twitch, a heartbeat with its coupled cavity;
+// the heartbeat also with the iterative solver on two ranks against the
+// direct one on one, to the Newton tolerance). Every physical column (time,
 // cavity volume, active stress, tracked points) agrees to 1e-10 relative to the
 // column's largest magnitude (a point's coordinates relative to its largest
 // coordinate); with exact Newton the Newton iteration counts agree exactly.
@@ -173,31 +175,39 @@ main()
           exact + " --set \"Linear solver/Type=iterative\"" +
             " --set \"Linear solver/Relative tolerance=1e-10\"",
           true);
-  compare("beam_twitch_exact", tests + "beam_twitch_coarse.prm", exact, true);
+  // The first 0.2 s of the twitch (40 steps): the activation front and the
+  // rise of the tension.
+  const std::string twitch = " --set \"Time/End time=0.2\"";
+  compare("beam_twitch_exact",
+          tests + "beam_twitch_coarse.prm",
+          exact + twitch,
+          true);
   // Kept Jacobians: the ranks' sums in another order can change when a
   // Jacobian is rebuilt, so the runs agree to the Newton tolerance.
   compare("beam_twitch_adaptive",
           tests + "beam_twitch_coarse.prm",
-          "--set \"Output/Write VTU=true\" --set \"Output/Interval=100\"",
+          "--set \"Output/Write VTU=true\" --set \"Output/Interval=100\"" +
+            twitch,
           false,
           1e-8);
 
-  // A heartbeat: the cavity pressure as an unknown (the bordered system),
-  // with both linear solvers; the phases (a column) must agree too.
-  const std::string iterative = " --set \"Linear solver/Type=iterative\"" +
-                                std::string(" --set \"Linear solver/Relative "
-                                            "tolerance=1e-10\"");
+  // A heartbeat: the cavity pressure as an unknown (the bordered system);
+  // the phases (a column) must agree too. The iterative solver on two ranks
+  // (FGMRES with AMG) solves the same steps as the direct one on one rank,
+  // to the Newton tolerance.
   compare("heartbeat_direct", tests + "heartbeat_segment.prm", exact, true);
-  compare("heartbeat_iterative",
-          tests + "heartbeat_segment.prm",
-          exact + iterative,
-          true);
-  // Direct and iterative solves of the same steps agree to the Newton
-  // tolerance.
-  deallog << "heartbeat, direct against iterative (one rank): pressure, "
-             "volume and phase agree to 1e-8: "
+  const int iterative_status = run(
+    "mpirun -np 2 --oversubscribe ",
+    tests + "heartbeat_segment.prm " + exact +
+        " --set \"Linear solver/Type=iterative\"" +
+        " --set \"Linear solver/Relative tolerance=1e-10\"" +
+        " --set Output/Directory=heartbeat_iterative_np2");
+  deallog << "heartbeat, iterative on two ranks: exit status "
+          << iterative_status << std::endl
+          << "heartbeat, direct on one rank against iterative on two: "
+             "pressure, volume and phase agree to 1e-8: "
           << (largest_difference("heartbeat_direct_np1/statistics.csv",
-                                 "heartbeat_iterative_np1/statistics.csv",
+                                 "heartbeat_iterative_np2/statistics.csv",
                                  {"lv_pressure", "lv_volume", "phase"}) < 1e-8 ?
                 "yes" :
                 "NO")

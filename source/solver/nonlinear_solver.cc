@@ -394,15 +394,6 @@ namespace sarcomere
               }
           }
     }
-
-    std::vector<double>
-    owned_values(const VectorType &v)
-    {
-      std::vector<double> values;
-      for (unsigned int b = 0; b < v.n_blocks(); ++b)
-        values.insert(values.end(), v.block(b).begin(), v.block(b).end());
-      return values;
-    }
   } // namespace
 
   void
@@ -463,14 +454,11 @@ namespace sarcomere
     for (unsigned int c = 0; c < k; ++c)
       {
         discretisation.reinit_owned(border_gradient[c]);
-        const auto &g =
+        set_owned_values(
           state_entry(state,
                       "jacobian/border gradient " + std::to_string(c),
-                      border_gradient[c].locally_owned_size());
-        auto from = g.begin();
-        for (unsigned int b = 0; b < border_gradient[c].n_blocks(); ++b)
-          for (auto &entry : border_gradient[c].block(b))
-            entry = *from++;
+                      border_gradient[c].locally_owned_size()),
+          border_gradient[c]);
         border_load[c] = border_gradient[c];
         border_load[c] *= -1.;
       }

@@ -2,31 +2,6 @@
 
 namespace sarcomere
 {
-  namespace
-  {
-    std::vector<double>
-    owned_values(const VectorType &v)
-    {
-      std::vector<double> values;
-      for (unsigned int b = 0; b < v.n_blocks(); ++b)
-        values.insert(values.end(), v.block(b).begin(), v.block(b).end());
-      return values;
-    }
-
-    void
-    set_owned_values(const std::vector<double> &values, VectorType &v)
-    {
-      auto from = values.begin();
-      for (unsigned int b = 0; b < v.n_blocks(); ++b)
-        {
-          std::copy(from,
-                    from + v.block(b).locally_owned_size(),
-                    v.block(b).begin());
-          from += v.block(b).locally_owned_size();
-        }
-    }
-  } // namespace
-
   TimeIntegrator::TimeIntegrator(const Discretisation &discretisation,
                                  const bool            extrapolate)
     : discretisation(discretisation)

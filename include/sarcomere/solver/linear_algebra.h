@@ -9,7 +9,9 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace sarcomere
 {
@@ -26,6 +28,31 @@ namespace sarcomere
   is_finite(const VectorType &v)
   {
     return std::isfinite(v.l2_norm());
+  }
+
+  // The locally owned entries of v, block after block (for a checkpoint),
+  // and back into a vector of the same layout.
+  inline std::vector<double>
+  owned_values(const VectorType &v)
+  {
+    std::vector<double> values;
+    for (unsigned int b = 0; b < v.n_blocks(); ++b)
+      values.insert(values.end(), v.block(b).begin(), v.block(b).end());
+    return values;
+  }
+
+  inline void
+  set_owned_values(const std::vector<double> &values, VectorType &v)
+  {
+    AssertDimension(values.size(), v.locally_owned_size());
+    auto from = values.begin();
+    for (unsigned int b = 0; b < v.n_blocks(); ++b)
+      {
+        std::copy(from,
+                  from + v.block(b).locally_owned_size(),
+                  v.block(b).begin());
+        from += v.block(b).locally_owned_size();
+      }
   }
 } // namespace sarcomere
 
