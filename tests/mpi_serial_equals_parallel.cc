@@ -196,12 +196,12 @@ main()
   // (FGMRES with AMG) solves the same steps as the direct one on one rank,
   // to the Newton tolerance.
   compare("heartbeat_direct", tests + "heartbeat_segment.prm", exact, true);
-  const int iterative_status = run(
-    "mpirun -np 2 --oversubscribe ",
-    tests + "heartbeat_segment.prm " + exact +
-        " --set \"Linear solver/Type=iterative\"" +
-        " --set \"Linear solver/Relative tolerance=1e-10\"" +
-        " --set Output/Directory=heartbeat_iterative_np2");
+  const int iterative_status =
+    run("mpirun -np 2 --oversubscribe ",
+        tests + "heartbeat_segment.prm " + exact +
+          " --set \"Linear solver/Type=iterative\"" +
+          " --set \"Linear solver/Relative tolerance=1e-10\"" +
+          " --set Output/Directory=heartbeat_iterative_np2");
   deallog << "heartbeat, iterative on two ranks: exit status "
           << iterative_status << std::endl
           << "heartbeat, direct on one rank against iterative on two: "

@@ -454,11 +454,11 @@ namespace sarcomere
     for (unsigned int c = 0; c < k; ++c)
       {
         discretisation.reinit_owned(border_gradient[c]);
-        set_owned_values(
-          state_entry(state,
-                      "jacobian/border gradient " + std::to_string(c),
-                      border_gradient[c].locally_owned_size()),
-          border_gradient[c]);
+        set_owned_values(state_entry(state,
+                                     "jacobian/border gradient " +
+                                       std::to_string(c),
+                                     border_gradient[c].locally_owned_size()),
+                         border_gradient[c]);
         border_load[c] = border_gradient[c];
         border_load[c] *= -1.;
       }
