@@ -136,8 +136,8 @@ add_subdirectory(benchmarks)
 # The header check: one translation unit per header of include/sarcomere
 # that includes it twice (the include guard) and nothing else, without the
 # precompiled header and unoptimised, so that a header that misses an include
-# fails to compile. Not built by default: the test installed_headers builds
-# it (tests/installed_headers.cmake).
+# fails to compile. Not built by default: scripts/check_headers.sh builds it
+# (cmake/check_headers.cmake), as CI does.
 file(GLOB_RECURSE SARCOMERE_HEADERS CONFIGURE_DEPENDS
      RELATIVE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/include/sarcomere/*.h)
 set(_header_sources)
@@ -158,23 +158,15 @@ target_compile_definitions(installed_headers PRIVATE OMPI_SKIP_MPICXX
 target_compile_options(installed_headers PRIVATE -O0 -g0)
 
 # The installed package: examples/bcs_at_a_point built against a fresh
-# install and its output compared (tests/install_package.cmake); the
-# installed headers are those of include/, and each compiles on its own
-# (tests/installed_headers.cmake). The header check compiles 59 translation
-# units (four minutes on two cores): it carries the label header_check, which
-# the test suite of scripts/setup.sh leaves to CI (.ci/run).
-foreach(_test install_package installed_headers)
-  add_test(NAME ${_test}
-           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-                   -DBUILD_DIR=${CMAKE_BINARY_DIR}
-                   -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-                   -DNUMDIFF=${NUMDIFF_EXECUTABLE}
-                   -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
-                   -P ${CMAKE_SOURCE_DIR}/tests/${_test}.cmake)
-endforeach()
+# install and its output compared (tests/install_package.cmake).
+add_test(NAME install_package
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+                 -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+                 -P ${CMAKE_SOURCE_DIR}/tests/install_package.cmake)
 set_tests_properties(install_package PROPERTIES TIMEOUT 900)
-set_tests_properties(installed_headers PROPERTIES TIMEOUT 1800
-                     LABELS header_check)
 
 # scripts/plot_statistics.py on a run of the cube twitch, with Debian's
 # python3 (which has matplotlib).

@@ -41,9 +41,7 @@ case $action in
       export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
     fi
     cd build
-    # The header check (label header_check: every installed header compiled
-    # on its own, four minutes) is left to CI: ctest -L header_check.
-    ctest -j"$jobs" --output-on-failure -LE header_check
+    ctest -j"$jobs" --output-on-failure
     ;;
   *)
     echo "usage: scripts/setup.sh run|test" >&2

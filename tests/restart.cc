@@ -26,10 +26,15 @@ namespace
     return std::system(("bash -c '" + command + "' > /dev/null 2>&1").c_str());
   }
 
+  // The twitch's first 0.4 s (80 steps, checkpoints every 10), unless
+  // `extra` sets another end time.
+  const std::string end_time = " --set \"Time/End time=0.4\"";
+
   std::string
   run(const std::string &directory, const std::string &extra)
   {
-    return exe + " " + scene + " --set \"Output/Directory=" + directory +
+    return exe + " " + scene + end_time +
+           " --set \"Output/Directory=" + directory +
            "\" --set \"Output/Checkpoint interval=10\" " + extra;
   }
 
@@ -86,7 +91,7 @@ main()
                                                            "DIFFERENT")
           << std::endl;
 
-  // A run that ended at t = 0.3, continued to the end time of the scene.
+  // A run that ended at t = 0.3, continued to t = 0.4.
   shell(run("extended",
             "--set \"Output/Write VTU=false\" --set \"Time/End time=0.3\""));
   shell(run("extended", "--set \"Output/Write VTU=false\" --resume"));
@@ -101,7 +106,7 @@ main()
   shell("truncate -s 100 damaged/checkpoint-00060.bin");
   std::string output;
   const int   damaged = run_sarcomere(
-    scene +
+    scene + end_time +
       " --set Output/Directory=damaged --set \"Output/Checkpoint interval=10\""
         " --set \"Output/Write VTU=false\" --resume",
     output);
@@ -182,7 +187,8 @@ main()
   // Without checkpoints (which drop the kept Jacobian) its rows are those
   // of an uninterrupted run without checkpoints.
   shell(exe + " " + scene +
-        " --set Output/Directory=plain --set \"Output/Write VTU=false\"");
+        " --set Output/Directory=plain --set \"Output/Write VTU=false\""
+        " --set \"Time/End time=0.1\"");
   const std::string plain = read_file("plain/statistics.csv");
   shell("(ulimit -f 2; export PMIX_MCA_gds=hash; trap \"\" XFSZ; " + exe + " " +
         scene +

@@ -10,6 +10,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
@@ -40,7 +41,10 @@ namespace sarcomere
     }
 
     // Called once per implementation at program start (static
-    // registration); a name may be registered only once.
+    // registration); a name may be registered only once. The plugins are
+    // kept in the order of their names, so that the selections and the
+    // documentation do not depend on the order of static initialisation
+    // (which the order of the sources and the unity batches set).
     bool
     add(Plugin plugin)
     {
@@ -48,7 +52,11 @@ namespace sarcomere
         AssertThrow(known.name != plugin.name,
                     ExcMessage("The name '" + plugin.name +
                                "' is registered twice."));
-      plugins.push_back(std::move(plugin));
+      const auto at =
+        std::find_if(plugins.begin(), plugins.end(), [&](const Plugin &known) {
+          return plugin.name < known.name;
+        });
+      plugins.insert(at, std::move(plugin));
       return true;
     }
 

@@ -1,5 +1,5 @@
-# Every installed header compiles on its own (cmake -P script, run by the
-# test installed_headers):
+# The header check: every installed header compiles on its own (cmake -P
+# script, run by scripts/check_headers.sh):
 # 1. installs the build tree BUILD_DIR into the fresh prefix
 #    BUILD_DIR/install-test-headers and checks that it holds the headers of
 #    include/sarcomere, every one and unchanged;
