@@ -16,12 +16,13 @@ jobs=${JOBS:-$(nproc)}
 
 # A few seconds each in Debug: the patch test (box, exact solution), the AD
 # tangent against finite differences (with and without the BCS law), the
-# objectivity of the stress and the BCS kernel's tangent (mesh_from_file,
-# Problem 3 through the executable, took over 13 minutes). The scene tests (.prm)
+# objectivity of the stress and the BCS kernel's tangent and local solve
+# (mesh_from_file, Problem 3 through the executable, took over 13 minutes).
+# The scene tests (.prm)
 # compare Newton iteration counts, which differ between Debug and Release
 # round-off (beam_twitch_coarse: 2 instead of 3 in a step), so none is run.
 tests=(patch_test tangent_finite_differences tangent_finite_differences_bcs
-  stress_objectivity bcs_tangent)
+  stress_objectivity bcs_law_robustness)
 
 # Ninja if there is one: it builds the test programs in parallel, where the
 # Makefiles' top level builds one target after the other.

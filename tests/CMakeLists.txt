@@ -1,6 +1,6 @@
-# deal.II-style diff tests: NAME.cc or NAME.prm next to NAME.output.
+# deal.II-style diff tests: NAME.cc next to NAME.output (deal_ii_pickup_tests);
+# scene tests: NAME.prm next to NAME.statistics.csv (below). doc/testing.md.
 set(TEST_LIBRARIES sarcomere_lib)
-set(TEST_TARGET sarcomere)
 set(TEST_TIME_LIMIT 900)
 include_directories(${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 add_compile_definitions(SARCOMERE_EXECUTABLE="$<TARGET_FILE:sarcomere>"
@@ -33,12 +33,52 @@ endforeach()
 # A process that starts MPI on its own (every test program and most runs of
 # sarcomere in the tests) takes 0.4 s in OpenMPI's start-up unless told that
 # it is alone and that shared memory is all it needs; the tests start about
-# 300 such processes. mpirun's runs use the same transport, and their ranks
-# yield the core while they wait (ctest runs two tests at once on two cores:
-# a rank that spins would take the other test's core).
+# 300 such processes. mpirun's runs use the same transport. (Ranks that
+# yield their core while they wait, OMPI_MCA_mpi_yield_when_idle=1, made a
+# two-rank run five times slower.)
+set(_environment OMPI_MCA_ess_singleton_isolated=1 OMPI_MCA_pml=ob1
+                 OMPI_MCA_btl=self,vader)
 get_property(_tests DIRECTORY PROPERTY TESTS)
-set_tests_properties(${_tests} PROPERTIES ENVIRONMENT
-  "OMPI_MCA_ess_singleton_isolated=1;OMPI_MCA_pml=ob1;OMPI_MCA_btl=self,vader;OMPI_MCA_mpi_yield_when_idle=1")
+set_tests_properties(${_tests} PROPERTIES ENVIRONMENT "${_environment}")
+
+# Scene tests: sarcomere runs NAME.prm, and the physical columns of its
+# statistics.csv must agree with NAME.statistics.csv to 1e-6 relative
+# (tests/scene_test.cmake, tests/compare_statistics.py): not the Newton and
+# linear iteration counts and residuals, which round-off changes
+# (newton_quadratic_convergence checks the convergence). The scenes of
+# _two_ranks run on two MPI ranks as well, against the same file.
+find_program(PYTHON3 python3 REQUIRED)
+set(_two_ranks beam_twitch_coarse land2015_problem2_coarse
+               land2015_problem3_coarse)
+file(GLOB _scenes RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.statistics.csv)
+list(TRANSFORM _scenes REPLACE "\\.statistics\\.csv$" "")
+foreach(_scene ${_scenes})
+  set(_ranks 1)
+  if(_scene IN_LIST _two_ranks)
+    list(APPEND _ranks 2)
+  endif()
+  foreach(_n ${_ranks})
+    set(_test tests/${_scene})
+    set(_dir ${CMAKE_CURRENT_BINARY_DIR}/${_scene}.${_build})
+    set(_mpiexec)
+    if(_n GREATER 1)
+      set(_test ${_test}.mpirun=${_n})
+      set(_dir ${_dir}/mpirun=${_n})
+      set(_mpiexec ${DEAL_II_MPIEXEC} ${DEAL_II_MPIEXEC_NUMPROC_FLAG} ${_n}
+                   ${DEAL_II_MPIEXEC_PREFLAGS})
+      list(JOIN _mpiexec "|" _mpiexec)
+    endif()
+    add_test(NAME ${_test}.${_build}
+             COMMAND ${CMAKE_COMMAND} -DSARCOMERE=$<TARGET_FILE:sarcomere>
+                     -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/${_scene}.prm
+                     -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/${_scene}.statistics.csv
+                     -DDIR=${_dir} -DPYTHON=${PYTHON3} -DMPIEXEC=${_mpiexec}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_test.cmake)
+    set_tests_properties(${_test}.${_build} PROPERTIES
+      TIMEOUT ${TEST_TIME_LIMIT} ENVIRONMENT "${_environment}")
+  endforeach()
+endforeach()
+
 # The longest tests first (ctest's cost estimates of a fresh build are all
 # equal), so that the others fill the second core.
 foreach(_long mpi_serial_equals_parallel restart heartbeat_phases input_guards
