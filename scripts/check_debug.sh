@@ -21,8 +21,7 @@ jobs=${JOBS:-$(nproc)}
 # The scene tests (.prm)
 # compare Newton iteration counts, which differ between Debug and Release
 # round-off (beam_twitch_coarse: 2 instead of 3 in a step), so none is run.
-tests=(patch_test tangent_finite_differences tangent_finite_differences_bcs
-  stress_objectivity bcs_law_robustness)
+tests=(patch_test tangent_and_objectivity bcs_law_robustness)
 
 # Ninja if there is one: it builds the test programs in parallel, where the
 # Makefiles' top level builds one target after the other.

@@ -74,11 +74,16 @@ foreach(_scene ${_scenes})
                      -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/${_scene}.statistics.csv
                      -DDIR=${_dir} -DPYTHON=${PYTHON3} -DMPIEXEC=${_mpiexec}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_test.cmake)
-    set_tests_properties(${_test}.${_build} PROPERTIES
+    set_tests_properties(${_test}.${_build} PROPERTIES PROCESSORS ${_n}
       TIMEOUT ${TEST_TIME_LIMIT} ENVIRONMENT "${_environment}")
   endforeach()
 endforeach()
 
+# A test that runs mpirun itself takes both cores, as deal.II's NAME.mpirun=2
+# tests do: OpenMPI's ranks wait by spinning, and a third process on two
+# cores made their runs three times slower.
+set_tests_properties(tests/mpi_serial_equals_parallel.${_build} PROPERTIES
+                     PROCESSORS 2)
 # The longest tests first (ctest's cost estimates of a fresh build are all
 # equal), so that the others fill the second core.
 foreach(_long mpi_serial_equals_parallel restart heartbeat_phases input_guards

@@ -1,12 +1,12 @@
 // Serial = parallel: scenes run on one process and with `mpirun -np 2`
 // give the same statistics.csv (Land's Problem 2 with the direct and the
-// iterative solver, the beam's twitch, a heartbeat with its coupled cavity;
-// the heartbeat also with the iterative solver on two ranks against the
-// direct one on one, to the Newton tolerance). Every physical column (time,
-// cavity volume, active stress, tracked points) agrees to 1e-10 relative to the
-// column's largest magnitude (a point's coordinates relative to its largest
-// coordinate); with exact Newton the Newton iteration counts agree exactly.
-// With kept Jacobians the runs agree to the Newton tolerance. Residual
+// iterative solver, the beam's twitch with kept Jacobians, a heartbeat with its
+// coupled cavity; the heartbeat also with the iterative solver on two ranks
+// against the direct one on one, to the Newton tolerance). Every physical
+// column (time, cavity volume, active stress, tracked points) agrees to 1e-10
+// relative to the column's largest magnitude (a point's coordinates relative to
+// its largest coordinate); with exact Newton the Newton iteration counts agree
+// exactly. With kept Jacobians the runs agree to the Newton tolerance. Residual
 // columns (round-off of the sums in another order) and FGMRES iteration
 // counts (the AMG hierarchy depends on the partition) are not compared. Also
 // checks that the parallel run wrote one VTU piece per rank and the PVTU record
@@ -176,12 +176,9 @@ main()
             " --set \"Linear solver/Relative tolerance=1e-10\"",
           true);
   // The first 0.2 s of the twitch (40 steps): the activation front and the
-  // rise of the tension.
+  // rise of the tension (the scene test beam_twitch_coarse.mpirun=2 runs the
+  // whole twitch on two ranks).
   const std::string twitch = " --set \"Time/End time=0.2\"";
-  compare("beam_twitch_exact",
-          tests + "beam_twitch_coarse.prm",
-          exact + twitch,
-          true);
   // Kept Jacobians: the ranks' sums in another order can change when a
   // Jacobian is rebuilt, so the runs agree to the Newton tolerance.
   compare("beam_twitch_adaptive",

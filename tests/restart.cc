@@ -206,15 +206,15 @@ main()
 
   // A heartbeat: the circulation (phase, pressures, volumes, beat records)
   // and the energy balance are part of the checkpoint. Killed once the
-  // checkpoint of step 30 exists (in the ejection), then resumed.
+  // checkpoint of step 25 exists (in the ejection), then resumed.
   {
     const std::string heartbeat = exe + " " + SARCOMERE_SOURCE_DIR +
                                   "/tests/heartbeat_segment.prm "
-                                  "--set \"Output/Checkpoint interval=10\" "
+                                  "--set \"Output/Checkpoint interval=5\" "
                                   "--set Output/Directory=";
     shell(heartbeat + "heartbeat_full --set \"Output/Checkpoint interval=0\"");
     kill_when(heartbeat + "heartbeat_killed",
-              "heartbeat_killed/checkpoint-00030.bin");
+              "heartbeat_killed/checkpoint-00025.bin");
     const int         status = shell(heartbeat + "heartbeat_killed --resume");
     const std::string rows   = read_file("heartbeat_full/statistics.csv");
     deallog << "heartbeat killed and resumed: exit status " << status << ", "
