@@ -9,14 +9,7 @@
 # Arguments: -DSOURCE_DIR= -DBUILD_DIR=
 cmake_minimum_required(VERSION 3.13.4)
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result
-                  OUTPUT_VARIABLE output ERROR_VARIABLE output)
-  if(NOT result EQUAL 0)
-    string(REPLACE ";" " " command "${ARGN}")
-    message(FATAL_ERROR "failed (${result}): ${command}\n${output}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/script_helpers.cmake)
 
 set(prefix ${BUILD_DIR}/install-test-headers)
 file(REMOVE_RECURSE ${prefix})

@@ -13,15 +13,7 @@
 # -DLIBDIR= (lib, or lib/<multiarch> for the prefix /usr).
 cmake_minimum_required(VERSION 3.13.4)
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result
-                  OUTPUT_VARIABLE output ERROR_VARIABLE output)
-  if(NOT result EQUAL 0)
-    string(REPLACE ";" " " command "${ARGN}")
-    message(FATAL_ERROR "failed (${result}): ${command}\n${output}")
-  endif()
-  set(output "${output}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/script_helpers.cmake)
 
 # Fails unless `text` contains the string `part` (no regular expression:
 # paths may hold '+' or '.').
