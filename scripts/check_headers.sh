@@ -4,7 +4,8 @@
 # that it holds every header of include/sarcomere unchanged, and compiles
 # each header on its own, included twice and nothing else, without the
 # precompiled header (target installed_headers; 59 translation units, about
-# four minutes on two cores). A header that misses an include fails.
+# eight minutes on two cores without a compiler cache). A header that misses
+# an include fails.
 #   scripts/check_headers.sh [BUILD_DIR]     (default build, configured)
 set -euo pipefail
 cd "$(dirname "$0")/.."
