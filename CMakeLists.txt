@@ -53,9 +53,9 @@ add_library(sarcomere_lib SHARED ${SARCOMERE_SOURCES})
 # translation unit: half the fresh build time, at the price of rebuilding
 # the batch of an edited source. -DSARCOMERE_UNITY_BUILD=OFF compiles each
 # source on its own (scripts/check_debug.sh does, so that a source that
-# misses an include is found). linear_solver.cc stays out: a header of
-# Trilinos' ML says "using namespace Teuchos", whose Utilities then clash
-# with deal.II's in the sources after it.
+# misses an include is found). linear_solver.cc stays out: a Trilinos header
+# it includes says "using namespace Teuchos", whose Utilities then clash with
+# deal.II's in the sources after it.
 option(SARCOMERE_UNITY_BUILD "Compile the library's sources in batches" ON)
 set_target_properties(sarcomere_lib PROPERTIES
   UNITY_BUILD ${SARCOMERE_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)

@@ -50,8 +50,11 @@ if(SARCOMERE_PRECOMPILED_HEADERS)
   list(APPEND _includes <Sacado_Fad_SFad.hpp>)
 
   # A target needs a source; the precompiled header is its product.
+  # Written once: a new time stamp would rebuild it.
   set(_source ${CMAKE_BINARY_DIR}/sarcomere_pch.cc)
-  file(WRITE ${_source} "// The precompiled header of target sarcomere_pch.\n")
+  if(NOT EXISTS ${_source})
+    file(WRITE ${_source} "// The precompiled header of target sarcomere_pch.\n")
+  endif()
   add_library(sarcomere_pch OBJECT ${_source})
   # Position-independent, as the library is, so that every target may reuse
   # it.
