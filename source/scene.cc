@@ -24,6 +24,7 @@ namespace sarcomere
     declare_cavity_parameters(prm);
     declare_coupling_parameters(prm);
     TimeParameters::declare_parameters(prm);
+    TimeIntegrationParameters::declare_parameters(prm);
     nonlinear_solver.declare_parameters(prm);
     LinearSolverParameters::declare_parameters(prm);
     OutputParameters::declare_parameters(prm);
@@ -42,6 +43,15 @@ namespace sarcomere
     cavities = parse_cavity_parameters(prm);
     coupling = create_coupling(prm, coupling_name);
     time.parse_parameters(prm);
+    time_integration.parse_parameters(prm);
+    AssertThrow(time_integration.dynamic() == (materials.density > 0),
+                ExcMessage(
+                  time_integration.dynamic() ?
+                    "The dynamic Time integration/Scheme needs "
+                    "Materials/Density > 0." :
+                    "Materials/Density > 0 needs a dynamic Time "
+                    "integration/Scheme (generalized-alpha, newmark or "
+                    "bdf2): the quasi-static scheme has no inertia."));
     boundary_conditions.check_times =
       sample_times(time.end_time, time.time_step);
     if (coupling)

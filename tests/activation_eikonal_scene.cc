@@ -15,34 +15,6 @@
 
 namespace
 {
-  // The column names and the numbers, row by row, of a statistics.csv.
-  struct Statistics
-  {
-    std::vector<std::string>         names;
-    std::vector<std::vector<double>> rows;
-  };
-
-  Statistics
-  read_statistics(const std::string &file)
-  {
-    std::istringstream in(read_file(file));
-    Statistics         statistics;
-    std::string        line, field;
-    std::getline(in, line);
-    std::istringstream names(line);
-    while (std::getline(names, field, ','))
-      statistics.names.push_back(field);
-    while (std::getline(in, line))
-      {
-        std::vector<double> row;
-        std::istringstream  fields(line);
-        while (std::getline(fields, field, ','))
-          row.push_back(std::stod(field));
-        statistics.rows.push_back(row);
-      }
-    return statistics;
-  }
-
   // Runs the scene with the expression and with the eikonal source, both
   // started by `launcher`, into the folders NAME_expression and
   // NAME_eikonal, and compares their statistics.csv: every number
@@ -74,34 +46,32 @@ namespace
 
     const auto expression =
       read_statistics(name + "_expression/statistics.csv");
-    const auto eikonal    = read_statistics(name + "_eikonal/statistics.csv");
-    bool       same_shape = expression.names == eikonal.names &&
-                      expression.rows.size() == eikonal.rows.size() &&
-                      !expression.rows.empty();
+    const auto  eikonal = read_statistics(name + "_eikonal/statistics.csv");
+    std::size_t rows =
+      expression.empty() ? 0 : expression.begin()->second.size();
+    bool same_shape = !expression.empty() && rows > 0;
+    for (const auto &[name, column] : expression)
+      same_shape = same_shape && eikonal.count(name) != 0 &&
+                   column.size() == rows && eikonal.at(name).size() == rows;
+    same_shape = same_shape && eikonal.size() == expression.size();
     bool agree = same_shape;
-    for (unsigned int i = 0; same_shape && i < expression.rows.size(); ++i)
-      {
-        const auto &a = expression.rows[i], &b = eikonal.rows[i];
-        same_shape =
-          a.size() == expression.names.size() && b.size() == a.size();
-        for (unsigned int j = 0; same_shape && j < a.size(); ++j)
-          agree = agree && (expression.names[j] == "final_residual" ?
-                              std::abs(a[j] - b[j]) <= 1e-10 :
-                              std::abs(a[j] - b[j]) <= 1e-9 * std::abs(a[j]));
-      }
-    deallog << name << ": statistics.csv: " << expression.rows.size()
+    for (const auto &[column_name, a] : expression)
+      for (unsigned int i = 0; same_shape && i < rows; ++i)
+        {
+          const double b = eikonal.at(column_name)[i];
+          agree          = agree && (column_name == "final_residual" ?
+                                       std::abs(a[i] - b) <= 1e-10 :
+                                       std::abs(a[i] - b) <= 1e-9 * std::abs(a[i]));
+        }
+    deallog << name << ": statistics.csv: " << rows
             << " rows; the same rows and columns: "
             << (same_shape ? "yes" : "NO")
             << "; the same numbers: " << (same_shape && agree ? "yes" : "NO")
             << std::endl;
     if (same_shape)
-      {
-        const auto  &names = eikonal.names;
-        const auto   tip   = std::find(names.begin(), names.end(), "tip:x");
-        const double x     = eikonal.rows.back()[tip - names.begin()];
-        deallog << name << ": eikonal: tip x at t = " << eikonal.rows.back()[1]
-                << ": " << x << " (0.01 at rest)" << std::endl;
-      }
+      deallog << name << ": eikonal: tip x at t = " << eikonal.at("time").back()
+              << ": " << eikonal.at("tip:x").back() << " (0.01 at rest)"
+              << std::endl;
   }
 } // namespace
 

@@ -77,30 +77,6 @@ subsection Output
 end
 )";
 
-  // The columns of a statistics.csv by name.
-  std::map<std::string, std::vector<double>>
-  read_statistics(const std::string &file)
-  {
-    std::istringstream in(read_file(file));
-    std::string        line;
-    std::getline(in, line);
-    std::vector<std::string> names;
-    std::istringstream       header(line);
-    for (std::string name; std::getline(header, name, ',');)
-      names.push_back(name);
-    std::map<std::string, std::vector<double>> columns;
-    while (std::getline(in, line))
-      {
-        std::istringstream row(line);
-        std::string        value;
-        for (unsigned int c = 0;
-             c < names.size() && std::getline(row, value, ',');
-             ++c)
-          columns[names[c]].push_back(std::stod(value));
-      }
-    return columns;
-  }
-
   const char *phase_names[] = {"filling",
                                "isovolumic contraction",
                                "ejection",

@@ -192,10 +192,15 @@ main()
   // the phases (a column) must agree too. The iterative solver on two ranks
   // (FGMRES with AMG) solves the same steps as the direct one on one rank,
   // to the Newton tolerance.
-  compare("heartbeat_direct", tests + "heartbeat_segment.prm", exact, true);
+  // With inertia and viscosity (generalised-alpha): the velocity,
+  // acceleration and forces of the scheme are distributed vectors too.
+  const std::string dynamic =
+    exact + " --set \"Time integration/Scheme=generalized-alpha\"" +
+    " --set \"Materials/Density=1000\" --set \"Materials/Viscosity=100\"";
+  compare("heartbeat_direct", tests + "heartbeat_segment.prm", dynamic, true);
   const int iterative_status =
     run("mpirun -np 2 --oversubscribe ",
-        tests + "heartbeat_segment.prm " + exact +
+        tests + "heartbeat_segment.prm " + dynamic +
           " --set \"Linear solver/Type=iterative\"" +
           " --set \"Linear solver/Relative tolerance=1e-10\"" +
           " --set Output/Directory=heartbeat_iterative_np2");

@@ -204,21 +204,26 @@ main()
           << "the uninterrupted run's: "
           << (plain.rfind(rows, 0) == 0 ? "yes" : "NO") << std::endl;
 
-  // A heartbeat: the circulation (phase, pressures, volumes, beat records)
-  // and the energy balance are part of the checkpoint. Killed once the
-  // checkpoint of step 25 exists (in the ejection), then resumed.
+  // A heartbeat with inertia and viscosity: the circulation (phase,
+  // pressures, volumes, beat records), the energy balance and the velocity,
+  // acceleration and forces of the generalised-alpha scheme are part of the
+  // checkpoint. Killed once the checkpoint of step 25 exists (in the
+  // ejection), then resumed.
   {
-    const std::string heartbeat = exe + " " + SARCOMERE_SOURCE_DIR +
-                                  "/tests/heartbeat_segment.prm "
-                                  "--set \"Output/Checkpoint interval=5\" "
-                                  "--set Output/Directory=";
+    const std::string heartbeat =
+      exe + " " + SARCOMERE_SOURCE_DIR +
+      "/tests/heartbeat_segment.prm "
+      "--set \"Output/Checkpoint interval=5\" "
+      "--set \"Time integration/Scheme=generalized-alpha\" "
+      "--set \"Materials/Density=1000\" --set \"Materials/Viscosity=100\" "
+      "--set Output/Directory=";
     shell(heartbeat + "heartbeat_full --set \"Output/Checkpoint interval=0\"");
     kill_when(heartbeat + "heartbeat_killed",
               "heartbeat_killed/checkpoint-00025.bin");
     const int         status = shell(heartbeat + "heartbeat_killed --resume");
     const std::string rows   = read_file("heartbeat_full/statistics.csv");
-    deallog << "heartbeat killed and resumed: exit status " << status << ", "
-            << std::count(rows.begin(), rows.end(), '\n') - 1
+    deallog << "heartbeat with inertia killed and resumed: exit status "
+            << status << ", " << std::count(rows.begin(), rows.end(), '\n') - 1
             << " rows, statistics.csv "
             << (read_file("heartbeat_killed/statistics.csv") == rows ?
                   "identical" :

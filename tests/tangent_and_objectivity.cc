@@ -210,6 +210,21 @@ namespace tangent_finite_differences_bcs_check
     check("BCS mid-point", {});
     check("BCS backward Euler", {"Active law/BCS/Time scheme=backward Euler"});
     check("BCS rigid series element", {"Active law/BCS/Series element=false"});
+    // The inertia, the viscous stress and the dashpots of the dynamic
+    // schemes (doc/elastodynamics.md, eqs. D.2-D.8), after eight steps.
+    const std::vector<std::string> dynamic = {
+      "Materials/Density=1000",
+      "Materials/Viscosity=100",
+      "Time integration/Initial velocity=0; 0; 0.1*x",
+      "Boundary conditions/Robin normal boundary ids=1",
+      "Boundary conditions/Robin normal stiffness=1e5",
+      "Boundary conditions/Robin normal damping=5e3"};
+    for (const std::string scheme : {"generalized-alpha", "newmark", "bdf2"})
+      {
+        std::vector<std::string> settings = dynamic;
+        settings.push_back("Time integration/Scheme=" + scheme);
+        check("BCS, " + scheme + ", inertia, viscosity, dashpots", settings);
+      }
   }
 } // namespace tangent_finite_differences_bcs_check
 

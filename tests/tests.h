@@ -11,9 +11,11 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using namespace dealii;
 
@@ -77,6 +79,30 @@ read_file(const std::string &name)
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// The columns of a statistics.csv by name.
+inline std::map<std::string, std::vector<double>>
+read_statistics(const std::string &file)
+{
+  std::istringstream in(read_file(file));
+  std::string        line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::istringstream       header(line);
+  for (std::string name; std::getline(header, name, ',');)
+    names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line))
+    {
+      std::istringstream row(line);
+      std::string        value;
+      for (unsigned int c = 0;
+           c < names.size() && std::getline(row, value, ',');
+           ++c)
+        columns[names[c]].push_back(std::stod(value));
+    }
+  return columns;
 }
 
 // Writes `content` to the file `name` in the working directory.

@@ -42,6 +42,7 @@ namespace sarcomere
     std::string                     coupling_name;
     std::unique_ptr<const Coupling> coupling;
     TimeParameters                  time;
+    TimeIntegrationParameters       time_integration;
     NonlinearSolverParameters       nonlinear_solver;
     LinearSolverParameters          linear_solver;
     OutputParameters                output;

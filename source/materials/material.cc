@@ -36,6 +36,22 @@ namespace sarcomere
                                          Patterns::Double::max_double_value),
                         "Penalty kappa of U(J) [stress unit]; used with "
                         "Incompressibility = penalty.");
+      prm.declare_entry("Density",
+                        "0",
+                        Patterns::Double(0.,
+                                         Patterns::Double::max_double_value),
+                        "Mass density rho in the reference configuration: "
+                        "the inertia rho u'' of the dynamic schemes of Time "
+                        "integration/Scheme, which need it > 0 [mass/length "
+                        "unit^3].");
+      prm.declare_entry("Viscosity",
+                        "0",
+                        Patterns::Double(0.,
+                                         Patterns::Double::max_double_value),
+                        "eta of the viscous pseudo-potential W_v = eta/2 "
+                        "tr(E'^2): the stress S_v = eta E' with E' the rate "
+                        "of the Green strain (doc/elastodynamics.md) [stress "
+                        "unit x time unit].");
       laws.declare_parameters(prm);
     }
     prm.leave_subsection();
@@ -49,6 +65,8 @@ namespace sarcomere
     incompressibility = incompressibility_choice(prm.get("Incompressibility"),
                                                  "Materials/Incompressibility");
     bulk_modulus      = prm.get_double("Bulk modulus");
+    density           = prm.get_double("Density");
+    viscosity         = prm.get_double("Viscosity");
     try
       {
         law = PluginRegistry<PassiveLaw>::instance().create(law_name, prm);

@@ -33,7 +33,7 @@ namespace sarcomere
         std::make_unique<ActiveStressStatistics>(access));
     if (!scene.cavities.empty())
       postprocessors.push_back(std::make_unique<CavityStatistics>(access));
-    if (coupling)
+    if (EnergyBalance::applies_to(scene))
       {
         auto energy    = std::make_unique<EnergyBalance>(access);
         energy_balance = energy.get();

@@ -1,13 +1,24 @@
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values.h>
 
 #include <sarcomere/materials/stress_response.h>
+#include <sarcomere/materials/viscous_stress.h>
 #include <sarcomere/postprocessing/energy_balance.h>
 
 namespace sarcomere
 {
+  bool
+  EnergyBalance::applies_to(const Scene &scene)
+  {
+    return scene.coupling || scene.time_integration.dynamic() ||
+           scene.materials.viscosity > 0;
+  }
+
   EnergyBalance::EnergyBalance(const SolverAccess &access)
     : Postprocessor(access)
+    , viscous(access.scene().materials.viscosity > 0)
+    , dynamic(access.scene().time_integration.dynamic())
   {
     restart();
   }
@@ -15,64 +26,76 @@ namespace sarcomere
   void
   EnergyBalance::save(StateMap &state) const
   {
-    state["energy balance"] = {active_work, pressure_work, dissipation};
+    state["energy balance"] = {active_work,
+                               pressure_work,
+                               dissipation,
+                               viscous_dissipation};
   }
 
   void
   EnergyBalance::load(const StateMap &state)
   {
-    restart(state_entry(state, "energy balance", 3));
+    restart(state_entry(state, "energy balance", 4));
   }
 
   void
   EnergyBalance::restart(const std::vector<double> &t)
   {
-    AssertThrow(t.size() == 3,
+    AssertThrow(t.size() == 4,
                 ExcMessage("--resume: damaged energy balance state."));
-    active_work        = t[0];
-    pressure_work      = t[1];
-    dissipation        = t[2];
-    double unused_work = 0, unused_dissipation = 0;
-    evaluate(false, unused_work, unused_dissipation);
+    active_work         = t[0];
+    pressure_work       = t[1];
+    dissipation         = t[2];
+    viscous_dissipation = t[3];
+    evaluate(false);
   }
 
-  double
-  EnergyBalance::evaluate(const bool accumulate,
-                          double    &work,
-                          double    &dissipated) const
+  EnergyBalance::Sums
+  EnergyBalance::evaluate(const bool accumulate) const
   {
+    Sums                  sums;
     const Discretisation &d        = access.discretisation();
     const Scene          &scene    = access.scene();
     const Material       &material = scene.materials;
     const auto           &bc       = scene.boundary_conditions;
     const VectorType     &u        = access.solution();
+    const VectorType     &velocity = access.velocity();
     const double          dt       = access.time() - previous_time;
+    const double          rho      = material.density;
 
     FEValues<3>                      fe_values(*d.mapping,
                           *d.fe,
                           d.quadrature,
-                          update_gradients | update_JxW_values);
+                          update_values | update_gradients | update_JxW_values);
     FEFaceValues<3>                  fe_face_values(*d.mapping,
                                    *d.fe,
                                    d.face_quadrature,
                                    update_values | update_normal_vectors |
                                      update_JxW_values);
     const FEValuesExtractors::Vector displacement(0);
-    std::vector<Tensor<2, 3>>        grad_u(d.quadrature.size());
-    std::vector<Tensor<1, 3>>        u_face(d.face_quadrature.size()),
+    std::vector<Tensor<2, 3>>        grad_u(d.quadrature.size()),
+      grad_v(d.quadrature.size());
+    std::vector<Tensor<1, 3>> v(d.quadrature.size());
+    std::vector<Tensor<1, 3>> u_face(d.face_quadrature.size()),
       u_face_old(d.face_quadrature.size());
 
     if (!accumulate)
       {
         previous_strain.clear();
         previous_stress.clear();
+        previous_green.clear();
+        previous_viscous.clear();
       }
     std::size_t index  = 0;
-    double      stored = 0;
+    double     &stored = sums.stored;
     for (const auto &cell : d.owned_cells())
       {
         fe_values.reinit(cell);
         fe_values[displacement].get_function_gradients(u, grad_u);
+        if (dynamic)
+          fe_values[displacement].get_function_values(velocity, v);
+        if (viscous)
+          fe_values[displacement].get_function_gradients(velocity, grad_v);
         PointHistory *const *points = access.point_history().cell_points(cell);
         for (unsigned int q = 0; q < grad_u.size(); ++q, ++index)
           {
@@ -86,10 +109,12 @@ namespace sarcomere
                         JxW;
             const double strain = fibre_strain(F, point.frame.fibre);
             const double stress = point.active_stress;
+            if (dynamic)
+              sums.kinetic += 0.5 * rho * (v[q] * v[q]) * JxW;
             if (accumulate)
               {
-                work -= 0.5 * (stress + previous_stress[index]) *
-                        (strain - previous_strain[index]) * JxW;
+                sums.work -= 0.5 * (stress + previous_stress[index]) *
+                             (strain - previous_strain[index]) * JxW;
                 previous_strain[index] = strain;
                 previous_stress[index] = stress;
               }
@@ -97,6 +122,27 @@ namespace sarcomere
               {
                 previous_strain.push_back(strain);
                 previous_stress.push_back(stress);
+              }
+            if (!viscous)
+              continue;
+            // Eq. D.9: the trapezoidal rule of S_v : E'.
+            const Tensor<2, 3> E =
+              0.5 * (transpose(F) * F - unit_symmetric_tensor<3>());
+            const Tensor<2, 3> S =
+              material.viscosity * green_strain_rate(F, grad_v[q]);
+            if (accumulate)
+              {
+                sums.viscous += 0.5 *
+                                scalar_product(S + previous_viscous[index],
+                                               E - previous_green[index]) *
+                                JxW;
+                previous_green[index]   = E;
+                previous_viscous[index] = S;
+              }
+            else
+              {
+                previous_green.push_back(E);
+                previous_viscous.push_back(S);
               }
           }
         if (!cell->at_boundary())
@@ -127,7 +173,8 @@ namespace sarcomere
                 };
                 stored += 0.5 * k * part(u_face[q]) * JxW;
                 if (accumulate && dt > 0)
-                  dissipated += c * part(u_face[q] - u_face_old[q]) / dt * JxW;
+                  sums.dissipated +=
+                    c * part(u_face[q] - u_face_old[q]) / dt * JxW;
               }
           }
       }
@@ -137,26 +184,38 @@ namespace sarcomere
     previous_time      = access.time();
     previous_pressures = access.cavity_pressures();
     previous_volumes   = access.cavity_volumes();
-    return Utilities::MPI::sum(stored, d.mpi_communicator);
+    return sums;
   }
 
   std::vector<double>
   EnergyBalance::values() const
   {
     const std::vector<double> p0 = previous_pressures, V0 = previous_volumes;
-    double                    work = 0, dissipated = 0;
     const bool                step   = access.time() > previous_time;
-    const double              stored = evaluate(step, work, dissipated);
+    const MPI_Comm            comm   = access.discretisation().mpi_communicator;
+    const Sums                local  = evaluate(step);
+    const std::vector<double> values = {
+      local.stored, local.kinetic, local.work, local.dissipated, local.viscous};
+    std::vector<double> sums(values.size());
+    Utilities::MPI::sum(make_array_view(values), comm, make_array_view(sums));
     if (step)
       {
-        const MPI_Comm comm = access.discretisation().mpi_communicator;
-        active_work += Utilities::MPI::sum(work, comm);
-        dissipation += Utilities::MPI::sum(dissipated, comm);
+        active_work += sums[2];
+        dissipation += sums[3];
+        viscous_dissipation += sums[4];
         const auto &p = access.cavity_pressures();
         const auto &V = access.cavity_volumes();
         for (unsigned int k = 0; k < p.size(); ++k)
           pressure_work -= 0.5 * (p0[k] + p[k]) * (V[k] - V0[k]);
       }
-    return {active_work, pressure_work, dissipation, stored};
+    std::vector<double> result = {active_work,
+                                  pressure_work,
+                                  dissipation,
+                                  sums[0]};
+    if (viscous)
+      result.push_back(viscous_dissipation);
+    if (dynamic)
+      result.push_back(sums[1]);
+    return result;
   }
 } // namespace sarcomere

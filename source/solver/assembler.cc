@@ -6,6 +6,7 @@
 
 #include <sarcomere/base/step_failure.h>
 #include <sarcomere/materials/stress_response.h>
+#include <sarcomere/materials/viscous_stress.h>
 #include <sarcomere/solver/assembler.h>
 #include <sarcomere/utilities/input.h>
 
@@ -34,9 +35,12 @@ namespace sarcomere
                          update_quadrature_points)
       , displacement_gradients(quadrature.size())
       , pressure_values(quadrature.size(), 0.)
+      , displacements(quadrature.size())
+      , offset_values(quadrature.size())
+      , offset_gradients(quadrature.size())
       , face_displacement_gradients(face_quadrature.size())
       , face_displacements(face_quadrature.size())
-      , face_old_displacements(face_quadrature.size())
+      , face_velocities(face_quadrature.size())
       , A_grad(fe.n_dofs_per_cell())
       , component(fe.n_dofs_per_cell())
     {
@@ -54,11 +58,14 @@ namespace sarcomere
     FEFaceValues<3>           fe_face_values;
     std::vector<Tensor<2, 3>> displacement_gradients;
     std::vector<double>       pressure_values;
+    std::vector<Tensor<1, 3>> displacements;    // u
+    std::vector<Tensor<1, 3>> offset_values;    // a~ (step_kinematics.h)
+    std::vector<Tensor<2, 3>> offset_gradients; // Grad v~
     std::vector<Tensor<2, 3>> face_displacement_gradients;
-    std::vector<Tensor<1, 3>> face_displacements;     // u
-    std::vector<Tensor<1, 3>> face_old_displacements; // u at t_old
-    std::vector<Tensor<2, 3>> A_grad;                 // g_i . A[c_i] JxW
-    std::vector<unsigned int> component;              // of each shape function
+    std::vector<Tensor<1, 3>> face_displacements; // u
+    std::vector<Tensor<1, 3>> face_velocities;    // v = c_v u + v~
+    std::vector<Tensor<2, 3>> A_grad;             // g_i . A[c_i] JxW
+    std::vector<unsigned int> component;          // of each shape function
     StressResponse            response;
   };
 
@@ -66,7 +73,9 @@ namespace sarcomere
   {
     std::string                          failure; // empty: the cell succeeded
     bool                                 recoverable = true;
-    CellTerms                            terms; // residual, matrix, cavities
+    CellTerms                            terms;   // residual, matrix, cavities
+    Vector<double>                       inertia; // int rho a* . N_i dV
+    Vector<double>                       forces;  // the residual less it
     FullMatrix<double>                   cell_pressure_mass; // int N_i N_j / mu
     std::vector<types::global_dof_index> dof_indices;
   };
@@ -87,15 +96,18 @@ namespace sarcomere
   {}
 
   void
-  Assembler::set_step(const StepInfo &step, const VectorType &u_old)
+  Assembler::set_step(const StepInfo &step, const StepKinematics &k)
   {
     current_step = step;
-    old_solution = &u_old;
+    kinematics   = k;
+    forces.reinit(0);
   }
 
-  // Residual and tangent of one cell (eqs. 1.3 and 4.1):
-  //   R_i = int P : grad N_i dV [+ int (J - 1) N^p_i dV] + boundary terms,
-  // with the derivative of P from the quadrature-point kernels.
+  // Residual and tangent of one cell (eqs. 1.3, 4.1 and D.4):
+  //   R_i = int rho a* . N_i dV + int P : grad N_i dV
+  //         [+ int (J - 1) N^p_i dV] + boundary terms,
+  // with P = F (S_passive + S_active + S_viscous) and its derivative from
+  // the quadrature-point kernels; copy.forces holds R less the inertia.
   void
   Assembler::local_assemble(
     const typename DoFHandler<3>::active_cell_iterator &cell,
@@ -130,6 +142,21 @@ namespace sarcomere
       u, scratch.displacement_gradients);
     if (discretisation.mixed())
       fe_values[pressure_field].get_function_values(u, scratch.pressure_values);
+    const double eta     = scene.materials.viscosity;
+    const double rho     = scene.materials.density;
+    const double c_v     = kinematics.velocity_coefficient;
+    const bool   viscous = eta > 0 && kinematics.velocity_offset != nullptr;
+    const bool   inertia = kinematics.has_inertia();
+    if (viscous)
+      fe_values[displacement].get_function_gradients(
+        *kinematics.velocity_offset, scratch.offset_gradients);
+    if (inertia)
+      {
+        fe_values[displacement].get_function_values(u, scratch.displacements);
+        fe_values[displacement].get_function_values(*kinematics.inertia_offset,
+                                                    scratch.offset_values);
+        copy.inertia.reinit(dofs_per_cell);
+      }
 
     PointHistory *const *points   = point_history.cell_points(cell);
     StressResponse      &response = scratch.response;
@@ -146,15 +173,48 @@ namespace sarcomere
                          point.frame,
                          tangent,
                          response);
-        const ActiveStress active = active_law.stress(point.active,
-                                                      point.state,
-                                                      fibre_strain(F, fibre),
-                                                      current_step,
-                                                      nullptr);
+        // At no step (the initial forces of a dynamic start) the committed
+        // stress.
+        const ActiveStress active = current_step.dt() > 0 ?
+                                      active_law.stress(point.active,
+                                                        point.state,
+                                                        fibre_strain(F, fibre),
+                                                        current_step,
+                                                        nullptr) :
+                                      ActiveStress{point.active_stress, 0.};
         add_active_fibre_stress(
           F, fibre, active.stress, active.dstress_dstrain, tangent, response);
+        if (viscous)
+          add_viscous_stress(F,
+                             c_v * scratch.displacement_gradients[q] +
+                               scratch.offset_gradients[q],
+                             c_v,
+                             eta,
+                             tangent,
+                             response);
 
         const double JxW = fe_values.JxW(q);
+        // The inertia rho a* = rho (c_a u + a~) and its tangent rho c_a M.
+        if (inertia)
+          {
+            const Tensor<1, 3> a =
+              kinematics.inertia_coefficient * scratch.displacements[q] +
+              scratch.offset_values[q];
+            const double mass = rho * kinematics.inertia_coefficient * JxW;
+            for (unsigned int i = 0; i < dofs_per_cell; ++i)
+              {
+                const unsigned int c_i = component[i];
+                if (!is_displacement(c_i))
+                  continue;
+                const double N_i = fe_values.shape_value(i, q);
+                copy.inertia(i) += rho * a[c_i] * N_i * JxW;
+                if (tangent)
+                  for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                    if (component[j] == c_i)
+                      terms.matrix(i, j) +=
+                        mass * N_i * fe_values.shape_value(j, q);
+              }
+          }
         for (unsigned int i = 0; i < dofs_per_cell; ++i)
           {
             const unsigned int c_i = component[i];
@@ -225,6 +285,11 @@ namespace sarcomere
       }
     if (cell->at_boundary())
       add_boundary_terms(cell, scratch, copy, u, tangent);
+    // R = inertia + forces.
+    if (inertia || forces_requested)
+      copy.forces = terms.residual;
+    if (inertia)
+      terms.residual += copy.inertia;
   }
 
   // Every boundary term on every boundary face it acts on.
@@ -253,13 +318,23 @@ namespace sarcomere
           u, scratch.face_displacements);
         fe_face_values[displacement].get_function_gradients(
           u, scratch.face_displacement_gradients);
-        if (old_solution != nullptr)
-          fe_face_values[displacement].get_function_values(
-            *old_solution, scratch.face_old_displacements);
+        const double c_v = kinematics.velocity_coefficient;
+        if (kinematics.velocity_offset != nullptr)
+          {
+            fe_face_values[displacement].get_function_values(
+              *kinematics.velocity_offset, scratch.face_velocities);
+            for (unsigned int q = 0; q < scratch.face_velocities.size(); ++q)
+              scratch.face_velocities[q] += c_v * scratch.face_displacements[q];
+          }
+        else
+          std::fill(scratch.face_velocities.begin(),
+                    scratch.face_velocities.end(),
+                    Tensor<1, 3>());
         const FaceData face{fe_face_values,
                             scratch.face_displacements,
                             scratch.face_displacement_gradients,
-                            scratch.face_old_displacements,
+                            scratch.face_velocities,
+                            c_v,
                             scratch.component,
                             current_step,
                             tangent};
@@ -297,17 +372,25 @@ namespace sarcomere
     if (borders)
       for (VectorType &gradient : volume_gradients)
         discretisation.reinit_owned(gradient);
+    // The static forces f of the residual (eq. D.4) at u, kept for the
+    // accepted state.
+    const bool capture =
+      (kinematics.has_inertia() || forces_requested) && !lift_constraints;
+    VectorType captured;
+    if (capture)
+      discretisation.reinit_owned(captured);
     const auto  n_u = discretisation.dofs_per_block[0];
     std::string failure;
     bool        recoverable = true;
     WorkStream::run(
       discretisation.owned_cells(),
       [&](const typename DoFHandler<3>::active_cell_iterator &cell,
-          ScratchData                                        &scratch,
-          CopyData                                           &copy) {
+          NoScratch &,
+          CopyData &copy) {
         // Exceptions do not leave WorkStream's worker threads: a failing
         // cell is reported through its copy data and rethrown below.
         copy.failure.clear();
+        ScratchData &scratch = thread_scratch();
         try
           {
             local_assemble(cell, scratch, copy, ghosted, tangent, mass);
@@ -342,6 +425,10 @@ namespace sarcomere
                                                      copy.dof_indices,
                                                      volume_gradients[c]);
           }
+        if (capture)
+          constraints.distribute_local_to_global(copy.forces,
+                                                 copy.dof_indices,
+                                                 captured);
         if (matrix)
           constraints.distribute_local_to_global(
             terms.matrix, terms.residual, copy.dof_indices, *matrix, rhs);
@@ -363,10 +450,7 @@ namespace sarcomere
                                      copy.dof_indices[j] - n_u,
                                      copy.cell_pressure_mass(i, j));
       },
-      ScratchData(*discretisation.mapping,
-                  *discretisation.fe,
-                  discretisation.quadrature,
-                  discretisation.face_quadrature),
+      NoScratch(),
       CopyData());
 
     // Every rank learns of a failure anywhere (an inverted element on one
@@ -376,6 +460,19 @@ namespace sarcomere
     const bool     fatal =
       Utilities::MPI::logical_or(!failure.empty() && !recoverable, comm);
     rhs.compress(VectorOperation::add);
+    if (kinematics.history_weight != 0)
+      rhs.add(kinematics.history_weight, *kinematics.history_force);
+    if (capture)
+      {
+        captured.compress(VectorOperation::add);
+        if (!failed)
+          {
+            forces = captured;
+            discretisation.reinit_owned(forces_state);
+            forces_state     = u;
+            forces_pressures = cavity_pressures;
+          }
+      }
     if (borders)
       for (VectorType &gradient : volume_gradients)
         gradient.compress(VectorOperation::add);
@@ -392,6 +489,87 @@ namespace sarcomere
     if (failed)
       throw StepFailure(failure.empty() ? "a cell on another MPI rank failed." :
                                           failure);
+  }
+
+  // The shape data of this thread, computed on its first use and kept for
+  // the life of the assembler (WorkStream would build new ones for every
+  // assembly: for small meshes that cost more than the assembly).
+  Assembler::ScratchData &
+  Assembler::thread_scratch() const
+  {
+    std::shared_ptr<ScratchData> &scratch = scratch_storage.get();
+    if (!scratch)
+      scratch = std::make_shared<ScratchData>(*discretisation.mapping,
+                                              *discretisation.fe,
+                                              discretisation.quadrature,
+                                              discretisation.face_quadrature);
+    return *scratch;
+  }
+
+  const VectorType &
+  Assembler::static_forces(const VectorType          &u,
+                           const std::vector<double> &pressures)
+  {
+    const bool same =
+      forces.size() == u.size() && pressures == forces_pressures &&
+      !Utilities::MPI::logical_or(owned_values(u) != owned_values(forces_state),
+                                  discretisation.mpi_communicator);
+    if (!same)
+      {
+        const std::vector<double> kept = cavity_pressures;
+        cavity_pressures               = pressures;
+        VectorType unused;
+        forces_requested = true;
+        try
+          {
+            assemble(u, &unused, nullptr, discretisation.zero_constraints);
+          }
+        catch (...)
+          {
+            forces_requested = false;
+            cavity_pressures = kept;
+            throw;
+          }
+        forces_requested = false;
+        cavity_pressures = kept;
+      }
+    return forces;
+  }
+
+  void
+  Assembler::assemble_mass_matrix(MatrixType                      &mass,
+                                  const AffineConstraints<double> &constraints)
+  {
+    const FiniteElement<3>              &fe = *discretisation.fe;
+    FEValues<3>                          fe_values(*discretisation.mapping,
+                          fe,
+                          discretisation.quadrature,
+                          update_values | update_JxW_values);
+    const unsigned int                   n = fe.n_dofs_per_cell();
+    FullMatrix<double>                   cell_mass(n, n);
+    std::vector<types::global_dof_index> dof_indices(n);
+    const double                         rho = scene.materials.density;
+    mass                                     = 0;
+    for (const auto &cell : discretisation.owned_cells())
+      {
+        fe_values.reinit(cell);
+        cell_mass = 0;
+        for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const unsigned int c_i = fe.system_to_component_index(i).first;
+              if (!is_displacement(c_i))
+                continue;
+              for (unsigned int j = 0; j < n; ++j)
+                if (fe.system_to_component_index(j).first == c_i)
+                  cell_mass(i, j) += rho * fe_values.shape_value(i, q) *
+                                     fe_values.shape_value(j, q) *
+                                     fe_values.JxW(q);
+            }
+        cell->get_dof_indices(dof_indices);
+        constraints.distribute_local_to_global(cell_mass, dof_indices, mass);
+      }
+    mass.compress(VectorOperation::add);
   }
 
   // The values of u on the locally owned cells, ghost entries included.

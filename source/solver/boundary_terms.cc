@@ -61,8 +61,9 @@ namespace sarcomere
       const SpaceTimeFunction            pressure;
     };
 
-    // A spring-dashpot support (eq. 4.4) with the velocity (u - u_old)/dt
-    // of the step: the traction per reference area is
+    // A spring-dashpot support (eq. 4.4) with the velocity v of the time
+    // scheme (v = (u - u_n)/dt when quasi-static, eq. D.3 or D.5 when
+    // dynamic): the traction per reference area is
     //   t = -(k u.N + c v.N) N  (normal only)  or  t = -(k u + c v),
     // so R_i += int (k u + c v)[.N N] . N_i dA, linear in u.
     class SpringDashpot : public BoundaryTerm
@@ -89,14 +90,13 @@ namespace sarcomere
       {
         const auto  &fe        = face.fe_face_values;
         const auto  &component = face.component;
-        const double dt        = face.step.dt();
-        const double viscous   = dt > 0 ? damping / dt : 0.;
+        const double viscous   = damping * face.dv_du;
         for (unsigned int q = 0; q < fe.n_quadrature_points; ++q)
           {
             const Tensor<1, 3> &N = fe.normal_vector(q);
             Tensor<1, 3>        t = stiffness * face.u[q];
-            if (viscous != 0)
-              t += viscous * (face.u[q] - face.u_old[q]);
+            if (damping != 0)
+              t += damping * face.v[q];
             if (normal_only)
               t = (t * N) * N;
             const double JxW = fe.JxW(q);

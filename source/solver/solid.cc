@@ -5,6 +5,7 @@
 #include <sarcomere/output/run_directory.h>
 #include <sarcomere/postprocessing/active_stress.h>
 #include <sarcomere/postprocessing/cavity_volume.h>
+#include <sarcomere/solver/initial_state.h>
 #include <sarcomere/solver/solid.h>
 #include <sarcomere/solver/step_control.h>
 #include <sarcomere/utilities/input.h>
@@ -25,12 +26,15 @@ namespace sarcomere
     , discretisation(scene)
     , assembler(scene, discretisation, point_history, timer)
     , nonlinear_solver(scene, discretisation, assembler, timer)
-    , integrator(discretisation, scene.nonlinear_solver.extrapolate)
+    , integrator(discretisation,
+                 scene.time_integration,
+                 scene.nonlinear_solver.extrapolate)
     , coupling(scene.coupling ? scene.coupling->clone() : nullptr)
     , access(scene,
              discretisation,
              point_history,
              ghosted_solution,
+             integrator.velocity(),
              volumes,
              pressures,
              time)
@@ -48,10 +52,18 @@ namespace sarcomere
                                    sample_times(scene.time.end_time,
                                                 scene.time.time_step));
     point_history.setup(scene, discretisation);
-    integrator.initialize(solution, 0.);
-    assembler.set_step(integrator.step_to(scene.time.time_step),
-                       integrator.old_solution());
+    VectorType velocity;
+    initial_state(scene, discretisation, solution, velocity);
+    ghosted_solution = solution;
+    integrator.initialize(solution, velocity, 0.);
+    // The force scale of the nonlinear solver is that of the stiffness (a
+    // unit strain), not of the inertia of a short step.
+    StepKinematics static_step = integrator.kinematics(scene.time.time_step);
+    static_step.inertia_offset = nullptr;
+    assembler.set_step(integrator.step_to(scene.time.time_step), static_step);
     nonlinear_solver.setup();
+    assembler.set_step(integrator.step_to(scene.time.time_step),
+                       integrator.kinematics(scene.time.time_step));
     volumes =
       measure_cavity_volumes(discretisation, ghosted_solution, scene.cavities);
     if (coupling)
@@ -68,6 +80,8 @@ namespace sarcomere
         nonlinear_solver.set_coupling(coupling.get());
         pressures = coupling->pressure_guess(0.);
       }
+    if (integrator.dynamic())
+      start_dynamics();
     report = std::make_unique<RunReport>(
       access,
       coupling.get(),
@@ -76,11 +90,24 @@ namespace sarcomere
       vtu_output = std::make_unique<VTUOutput>(access);
   }
 
+  // The forces f_0 of the initial state at t = 0 and the acceleration a_0
+  // that balances them (eq. D.4 at t = 0).
+  void
+  Solid::start_dynamics()
+  {
+    assembler.set_step(integrator.step_to(time), integrator.kinematics(time));
+    const VectorType &f = assembler.static_forces(solution, pressures);
+    integrator.set_initial_forces(
+      f, initial_acceleration(assembler, discretisation, f));
+    assembler.set_step(integrator.step_to(time + scene.time.time_step),
+                       integrator.kinematics(time + scene.time.time_step));
+  }
+
   NewtonReport
   Solid::solve_time_step(const double t)
   {
     const StepInfo step = integrator.step_to(t);
-    assembler.set_step(step, integrator.old_solution());
+    assembler.set_step(step, integrator.kinematics(t));
     if (coupling)
       coupling->start_step(step);
     // Solve; with a coupling that says so (valves), again with its new
@@ -115,8 +142,13 @@ namespace sarcomere
       }
     if (report.converged)
       {
+        // The static forces before the commit: they are those of the step.
+        const VectorType &forces = integrator.dynamic() ?
+                                     assembler.static_forces(solution, p) :
+                                     solution;
+        const VectorType  f      = forces;
         assembler.commit(solution);
-        integrator.accept(solution, t);
+        integrator.accept(solution, f, t);
         if (coupling)
           {
             coupling->commit(volumes, p);
@@ -146,7 +178,7 @@ namespace sarcomere
                   const AffineConstraints<double> *constraints)
   {
     nonlinear_solver.forget_jacobian();
-    assembler.set_step(integrator.step_to(t), integrator.old_solution());
+    assembler.set_step(integrator.step_to(t), integrator.kinematics(t));
     assembler.assemble(u,
                        residual,
                        matrix,
@@ -190,7 +222,7 @@ namespace sarcomere
     pressures = state_entry(state, "cavities/pressures", pressures.size());
     if (coupling)
       coupling->load(state);
-    assembler.set_step(integrator.step_to(time), integrator.old_solution());
+    assembler.set_step(integrator.step_to(time), integrator.kinematics(time));
     nonlinear_solver.load(state);
     report->load(state);
   }

@@ -8,6 +8,11 @@ namespace sarcomere
     const NamedChoice<JacobianUpdate> jacobian_update_choice(
       {{"adaptive", JacobianUpdate::adaptive},
        {"every iteration", JacobianUpdate::every_iteration}});
+    const NamedChoice<TimeScheme>
+      time_scheme_choice({{"quasi-static", TimeScheme::quasi_static},
+                          {"generalized-alpha", TimeScheme::generalized_alpha},
+                          {"newmark", TimeScheme::newmark},
+                          {"bdf2", TimeScheme::bdf2}});
     const NamedChoice<LinearSolverType>
       linear_solver_choice({{"automatic", LinearSolverType::automatic},
                             {"direct", LinearSolverType::direct},
@@ -96,6 +101,68 @@ namespace sarcomere
                   " gives more than 1e8 steps up to Time/End time = " +
                   Utilities::to_string(end_time) + "."));
     AssertThrow(end_time > 0, ExcMessage("Time/End time must be > 0."));
+  }
+
+  void
+  TimeIntegrationParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time integration");
+    {
+      prm.declare_entry(
+        "Scheme",
+        "quasi-static",
+        Patterns::Selection(time_scheme_choice.pattern()),
+        "quasi-static: no inertia, Div P = 0 at every time, rates by "
+        "backward differences (u - u_n)/dt; generalized-alpha (Chung and "
+        "Hulbert, second order, its high-frequency damping set by Spectral "
+        "radius), newmark (Beta, Gamma) and bdf2: the balance of momentum "
+        "rho u'' = Div P, which needs Materials/Density > 0 "
+        "(doc/elastodynamics.md).");
+      prm.declare_entry("Spectral radius",
+                        "0.5",
+                        Patterns::Double(0, 1),
+                        "rho_inf of the generalized-alpha scheme: 1 keeps "
+                        "every frequency (no numerical damping), 0 damps the "
+                        "highest at once [-].");
+      prm.declare_entry("Beta",
+                        "0.25",
+                        Patterns::Double(0, 0.5),
+                        "beta of the newmark scheme; 0.25 with Gamma = 0.5 "
+                        "is the average acceleration (trapezoidal) rule "
+                        "[-].");
+      prm.declare_entry("Gamma",
+                        "0.5",
+                        Patterns::Double(0.5, 1),
+                        "gamma of the newmark scheme; above 0.5 it damps "
+                        "and is first order [-].");
+      prm.declare_entry("Initial displacement",
+                        "0; 0; 0",
+                        Patterns::Anything(),
+                        "u(x, y, z) at t = 0, three expressions separated by "
+                        "';' [length unit].");
+      prm.declare_entry("Initial velocity",
+                        "0; 0; 0",
+                        Patterns::Anything(),
+                        "v(x, y, z) at t = 0 for the dynamic schemes, three "
+                        "expressions separated by ';' [length/time unit].");
+    }
+    prm.leave_subsection();
+  }
+
+  void
+  TimeIntegrationParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time integration");
+    scheme = time_scheme_choice(prm.get("Scheme"), "Time integration/Scheme");
+    spectral_radius      = prm.get_double("Spectral radius");
+    beta                 = prm.get_double("Beta");
+    gamma                = prm.get_double("Gamma");
+    initial_displacement = prm.get("Initial displacement");
+    initial_velocity     = prm.get("Initial velocity");
+    prm.leave_subsection();
+    AssertThrow(scheme != TimeScheme::newmark || beta > 0,
+                ExcMessage("Time integration/Beta must be > 0: the "
+                           "schemes are implicit."));
   }
 
   void

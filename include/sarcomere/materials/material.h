@@ -30,6 +30,8 @@ namespace sarcomere
     std::unique_ptr<PassiveLaw> law;
     Incompressibility           incompressibility;
     double                      bulk_modulus; // kappa of the penalty
+    double                      density;      // rho of the inertia
+    double                      viscosity;    // eta of W_v = eta/2 tr(E'^2)
 
     static void
     declare_parameters(ParameterHandler &prm);

@@ -21,6 +21,7 @@ namespace sarcomere
                  const Discretisation         &discretisation,
                  const QuadraturePointHistory &point_history,
                  const VectorType             &solution,
+                 const VectorType             &velocity,
                  const std::vector<double>    &cavity_volumes,
                  const std::vector<double>    &cavity_pressures,
                  const double                 &time)
@@ -28,6 +29,7 @@ namespace sarcomere
       , discretisation_(discretisation)
       , point_history_(point_history)
       , solution_(solution)
+      , velocity_(velocity)
       , cavity_volumes_(cavity_volumes)
       , cavity_pressures_(cavity_pressures)
       , time_(time)
@@ -54,6 +56,13 @@ namespace sarcomere
     {
       return solution_;
     }
+    // The velocity of the time scheme in the last accepted state, with the
+    // ghost entries (the backward difference when quasi-static).
+    const VectorType &
+    velocity() const
+    {
+      return velocity_;
+    }
     // V_k of every cavity of the scene, and p_k of the coupled ones
     // (empty without a coupling), in the last accepted state.
     const std::vector<double> &
@@ -78,6 +87,7 @@ namespace sarcomere
     const Discretisation         &discretisation_;
     const QuadraturePointHistory &point_history_;
     const VectorType             &solution_;
+    const VectorType             &velocity_;
     const std::vector<double>    &cavity_volumes_;
     const std::vector<double>    &cavity_pressures_;
     const double                 &time_;

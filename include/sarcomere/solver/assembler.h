@@ -6,6 +6,7 @@
 #ifndef sarcomere_solver_assembler_h
 #define sarcomere_solver_assembler_h
 
+#include <deal.II/base/thread_local_storage.h>
 #include <deal.II/base/timer.h>
 
 #include <sarcomere/scene.h>
@@ -14,6 +15,7 @@
 #include <sarcomere/solver/linear_algebra.h>
 #include <sarcomere/solver/point_history.h>
 #include <sarcomere/solver/step_info.h>
+#include <sarcomere/solver/step_kinematics.h>
 
 #include <memory>
 #include <vector>
@@ -28,10 +30,11 @@ namespace sarcomere
               QuadraturePointHistory &point_history,
               TimerOutput            &timer);
 
-    // The step the next assemblies are for, and u at its start (ghosted,
-    // for the dashpot velocity); `u_old` must outlive the assemblies.
+    // The step the next assemblies are for, and how its velocity and
+    // inertia depend on u (step_kinematics.h); the vectors `kinematics`
+    // points to must outlive the assemblies.
     void
-    set_step(const StepInfo &step, const VectorType &u_old);
+    set_step(const StepInfo &step, const StepKinematics &kinematics);
     const StepInfo &
     step() const
     {
@@ -81,6 +84,19 @@ namespace sarcomere
       return volume_gradients;
     }
 
+    // The static part f of the residual R = M a* + f + w f_n (eq. D.4) at u
+    // and the given cavity pressures, for the step of the last set_step():
+    // that of the last residual assembly if it was at this state, else
+    // assembled.
+    const VectorType &
+    static_forces(const VectorType &u, const std::vector<double> &pressures);
+
+    // The mass matrix int rho N_i . N_j dV in the displacement block, with
+    // `constraints`.
+    void
+    assemble_mass_matrix(MatrixType                      &mass,
+                         const AffineConstraints<double> &constraints);
+
     // Accepts the step: the active law's trial state at u becomes the
     // committed state of every locally owned quadrature point.
     void
@@ -89,6 +105,11 @@ namespace sarcomere
   private:
     struct ScratchData;
     struct CopyData;
+    struct NoScratch
+    {};
+
+    ScratchData &
+    thread_scratch() const;
 
     // ghosted = u, sized on first use.
     void
@@ -115,11 +136,18 @@ namespace sarcomere
     TimerOutput                               &timer;
     std::vector<double>                        cavity_pressures;
     std::vector<std::unique_ptr<BoundaryTerm>> boundary_terms;
-    StepInfo                                   current_step;
-    const VectorType                          *old_solution = nullptr;
-    VectorType                                 ghosted; // u with ghost entries
-    std::vector<double>                        volumes;
-    std::vector<VectorType>                    volume_gradients;
+    mutable Threads::ThreadLocalStorage<std::shared_ptr<ScratchData>>
+                   scratch_storage;
+    StepInfo       current_step;
+    StepKinematics kinematics;
+    // The static forces of the last residual assembly, at this u and these
+    // cavity pressures (empty: none).
+    VectorType              forces, forces_state;
+    std::vector<double>     forces_pressures;
+    bool                    forces_requested = false;
+    VectorType              ghosted; // u with ghost entries
+    std::vector<double>     volumes;
+    std::vector<VectorType> volume_gradients;
   };
 } // namespace sarcomere
 

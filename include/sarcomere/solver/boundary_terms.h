@@ -20,14 +20,15 @@
 namespace sarcomere
 {
   // What a term sees of one boundary face of a cell: the face values, u,
-  // grad u and u at t_old at its quadrature points, the component of each
-  // shape function and the step.
+  // grad u and the velocity v of the time scheme at its quadrature points,
+  // dv/du, the component of each shape function and the step.
   struct FaceData
   {
     const FEFaceValues<3>           &fe_face_values;
     const std::vector<Tensor<1, 3>> &u;
     const std::vector<Tensor<2, 3>> &grad_u;
-    const std::vector<Tensor<1, 3>> &u_old;
+    const std::vector<Tensor<1, 3>> &v;
+    const double                     dv_du;
     const std::vector<unsigned int> &component;
     const StepInfo                  &step;
     const bool                       tangent;

@@ -141,6 +141,9 @@ namespace sarcomere
     load(const StateMap &state);
 
   private:
+    void
+    start_dynamics();
+
     const Scene              &scene;
     ConditionalOStream        pcout;    // rank 0
     ConditionalOStream        progress; // rank 0 unless quiet

@@ -36,6 +36,38 @@ namespace sarcomere
     parse_parameters(ParameterHandler &prm);
   };
 
+  // The time discretisation of the balance of momentum (doc/elastodynamics.md):
+  // quasi-static (no inertia, rates by backward differences), or rho u''
+  // with one of three implicit schemes.
+  enum class TimeScheme
+  {
+    quasi_static,
+    generalized_alpha, // Chung and Hulbert, with the spectral radius rho_inf
+    newmark,           // beta, gamma
+    bdf2               // backward differences of order two
+  };
+
+  struct TimeIntegrationParameters
+  {
+    TimeScheme  scheme;
+    double      spectral_radius;      // rho_inf of the generalised-alpha scheme
+    double      beta, gamma;          // of the Newmark scheme
+    std::string initial_displacement; // u(x, 0), three expressions of x, y, z
+    std::string initial_velocity;     // v(x, 0), likewise
+
+    // Whether the scheme has inertia.
+    bool
+    dynamic() const
+    {
+      return scheme != TimeScheme::quasi_static;
+    }
+
+    static void
+    declare_parameters(ParameterHandler &prm);
+    void
+    parse_parameters(ParameterHandler &prm);
+  };
+
   // How often the Jacobian (and its factorisation or preconditioner) is
   // rebuilt (doc/solvers.md, section 3).
   enum class JacobianUpdate

@@ -1,15 +1,27 @@
-// The time integrator: the history a step needs and how a step starts.
-// Quasi-static (doc/equations.md, section 5): the accepted solution u_n at
-// t_n, the one before it for the predictor, and the velocity of the
-// dashpots by backward differences, v = (u - u_n)/dt. Laws, boundary terms
-// and couplings receive the step (StepInfo) from here as an argument.
+// The time integrator (doc/elastodynamics.md): the history a step needs,
+// how the velocity and the inertia of a step depend on its displacement
+// (StepKinematics) and how a step starts. Quasi-static (doc/equations.md,
+// section 5): v = (u - u_n)/dt, no inertia. Generalised-alpha (Chung and
+// Hulbert 1993) and Newmark:
+//   a_n+1 = (u - u_n - dt v_n)/(beta dt^2) - (1/(2 beta) - 1) a_n,    (D.2)
+//   v_n+1 = v_n + dt ((1 - gamma) a_n + gamma a_n+1),                  (D.3)
+//   M ((1 - alpha_m) a_n+1 + alpha_m a_n)
+//     + (1 - alpha_f) f_n+1 + alpha_f f_n = 0,                         (D.4)
+// divided by 1 - alpha_f; Newmark is alpha_m = alpha_f = 0. BDF2 with
+// variable steps, omega = dt/dt_n:
+//   v_n+1 = ((1 + 2 omega)/(1 + omega) u - (1 + omega) u_n
+//            + omega^2/(1 + omega) u_n-1)/dt,                         (D.5)
+// and a_n+1 the same differences of v; the first step is BDF1. Laws,
+// boundary terms and couplings receive the step (StepInfo) from here.
 #ifndef sarcomere_solver_time_integrator_h
 #define sarcomere_solver_time_integrator_h
 
 #include <sarcomere/base/state.h>
 #include <sarcomere/solver/discretisation.h>
 #include <sarcomere/solver/linear_algebra.h>
+#include <sarcomere/solver/solver_parameters.h>
 #include <sarcomere/solver/step_info.h>
+#include <sarcomere/solver/step_kinematics.h>
 
 namespace sarcomere
 {
@@ -18,13 +30,28 @@ namespace sarcomere
   public:
     // With `extrapolate` (Nonlinear solver/Predictor = extrapolation), a
     // step starts from u_n + dt_n+1/dt_n (u_n - u_n-1).
-    TimeIntegrator(const Discretisation &discretisation,
-                   const bool            extrapolate);
+    TimeIntegrator(const Discretisation            &discretisation,
+                   const TimeIntegrationParameters &parameters,
+                   const bool                       extrapolate);
 
-    // The accepted state u at time t, with no history before it.
+    // The accepted state u, v at time t, with a = 0, f_n = 0 and no history
+    // before it; set_initial_forces() completes a dynamic start.
+    void
+    initialize(const VectorType &u, const VectorType &v, const double t);
+    // The same at rest.
     void
     initialize(const VectorType &u, const double t);
 
+    // The static forces f_0 at the initial state and the acceleration a_0
+    // that balances them (M a_0 = -f_0).
+    void
+    set_initial_forces(const VectorType &f, const VectorType &a);
+
+    bool
+    dynamic() const
+    {
+      return parameters.dynamic();
+    }
     double
     time() const
     {
@@ -36,6 +63,12 @@ namespace sarcomere
       return {t_n, t_new};
     }
 
+    // The rates of the step to t_new as affine functions of its
+    // displacement (eqs. D.2-D.5). The offsets live here until the next
+    // call of kinematics(), accept() or initialize().
+    const StepKinematics &
+    kinematics(const double t_new);
+
     // The extrapolation factor dt_n+1/dt_n for the step to t_new, or 0 if
     // there is no history or `allowed` is false (e.g. a coupling changed
     // its equations).
@@ -46,16 +79,22 @@ namespace sarcomere
     void
     predict(VectorType &u, const double factor) const;
 
-    // u_n with ghost entries: the dashpots' velocity is (u - u_n)/dt.
-    const VectorType &
-    old_solution() const
-    {
-      return u_n_ghosted;
-    }
-
-    // The step to t ended with u: it becomes u_n.
+    // The step to t ended with u, whose static forces are f (unused by the
+    // quasi-static scheme): u, v, a and f become the accepted state.
     void
-    accept(const VectorType &u, const double t);
+    accept(const VectorType &u, const VectorType &f, const double t);
+
+    // The accepted velocity and acceleration, with ghost entries.
+    const VectorType &
+    velocity() const
+    {
+      return v_ghosted;
+    }
+    const VectorType &
+    acceleration() const
+    {
+      return a_n;
+    }
 
     // The history, under the names "time integrator/...".
     void
@@ -64,11 +103,24 @@ namespace sarcomere
     load(const StateMap &state, VectorType &u);
 
   private:
-    const Discretisation &discretisation;
-    const bool            extrapolate;
-    double                t_n = 0, dt_n = 0; // dt_n = 0: no history
-    VectorType            u_n, u_n_minus_1;  // owned entries
-    VectorType            u_n_ghosted;
+    // The coefficients of eqs. D.2-D.5 for a step of size dt.
+    void
+    compute_kinematics(const double dt);
+
+    const Discretisation           &discretisation;
+    const TimeIntegrationParameters parameters;
+    const bool                      extrapolate;
+    double                          alpha_m = 0, alpha_f = 0;
+    double                          beta = 0.25, gamma = 0.5;
+    double                          t_n = 0, dt_n = 0; // dt_n = 0: no history
+    VectorType                      u_n, u_n_minus_1;  // owned entries
+    VectorType                      v_n, v_n_minus_1, a_n, f_n;
+    VectorType                      a_predicted; // a_n+1 at u = 0 (D.2)
+    VectorType     v_tilde, a_tilde;   // the offsets of the step, owned
+    VectorType     v_offset, a_offset; // ghosted
+    VectorType     v_ghosted;
+    StepKinematics step_kinematics;
+    double         a_coefficient_0 = 0; // da_n+1/du
   };
 } // namespace sarcomere
 
