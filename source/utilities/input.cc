@@ -235,19 +235,29 @@ namespace sarcomere
   std::vector<double>
   read_numbers(const std::string &file, const std::string &entry)
   {
+    std::vector<double> values;
+    for (const auto &[line, numbers] : read_number_rows(file, entry))
+      values.insert(values.end(), numbers.begin(), numbers.end());
+    return values;
+  }
+
+  std::vector<std::pair<unsigned int, std::vector<double>>>
+  read_number_rows(const std::string &file, const std::string &entry)
+  {
     require_regular_file(file, entry); // a FIFO would block the read
     std::ifstream in(file);
     AssertThrow(in.good(),
                 ExcMessage("Cannot open " + file + " (" + entry + ")."));
-    std::vector<double> values;
-    std::string         line;
-    unsigned int        line_number = 0;
+    std::vector<std::pair<unsigned int, std::vector<double>>> rows;
+    std::string                                               line;
+    unsigned int                                              line_number = 0;
     while (std::getline(in, line))
       {
         ++line_number;
         line = line.substr(0, line.find('#'));
-        std::istringstream words(line);
-        std::string        word;
+        std::istringstream  words(line);
+        std::string         word;
+        std::vector<double> values;
         while (words >> word)
           {
             // strtod, not stod: a value too small for a double is read as
@@ -268,7 +278,9 @@ namespace sarcomere
                                    "or beyond the range of a double)."));
             values.push_back(value);
           }
+        if (!values.empty())
+          rows.emplace_back(line_number, std::move(values));
       }
-    return values;
+    return rows;
   }
 } // namespace sarcomere

@@ -3,6 +3,8 @@
 #include <sarcomere/utilities/input.h>
 #include <sarcomere/utilities/space_time_function.h>
 
+#include <utility>
+
 namespace sarcomere
 {
   SpaceTimeFunction::SpaceTimeFunction(const std::string &expression,
@@ -16,6 +18,12 @@ namespace sarcomere
     parsers.get() = make_function_parser<3>(expression, n, "x,y,z,t", entry);
   }
 
+  SpaceTimeFunction::SpaceTimeFunction(
+    std::shared_ptr<const TimeFunction> function)
+    : n(1)
+    , time_function(std::move(function))
+  {}
+
   SpaceTimeFunction::~SpaceTimeFunction() = default;
 
   double
@@ -23,6 +31,8 @@ namespace sarcomere
                            const double       t,
                            const unsigned int component) const
   {
+    if (time_function)
+      return time_function->value(t);
     std::shared_ptr<FunctionParser<3>> &parser = parsers.get();
     if (!parser)
       parser = make_function_parser<3>(expression, n, "x,y,z,t", entry);

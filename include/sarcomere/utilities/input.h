@@ -76,6 +76,11 @@ namespace sarcomere
   std::vector<double>
   read_numbers(const std::string &file, const std::string &entry);
 
+  // The same line by line: the line number and the numbers of each line
+  // that has any.
+  std::vector<std::pair<unsigned int, std::vector<double>>>
+  read_number_rows(const std::string &file, const std::string &entry);
+
   // The message of an exception without deal.II's file/line banner.
   std::string
   error_message(const std::exception &exc);

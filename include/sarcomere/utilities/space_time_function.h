@@ -1,8 +1,9 @@
-// An expression of (x, y, z, t) evaluated at a point and a time given as
-// arguments: const and thread-safe, with no time of its own, so that one
-// parsed expression serves every solver and thread (loads, prescribed
-// tensions, Dirichlet values). Each thread evaluates its own copy of the
-// parser, whose time it sets before each evaluation.
+// An expression of (x, y, z, t), or a function of time only (a load's time
+// course: a time series, a benchmark's pressure), evaluated at a point and a
+// time given as arguments: const and thread-safe, with no time of its own,
+// so that one parsed function serves every solver and thread (loads,
+// prescribed tensions, Dirichlet values). Each thread evaluates its own copy
+// of an expression's parser, whose time it sets before each evaluation.
 #ifndef sarcomere_utilities_space_time_function_h
 #define sarcomere_utilities_space_time_function_h
 
@@ -23,6 +24,16 @@ namespace sarcomere
 {
   using namespace dealii;
 
+  // A scalar function of time; value() must be const and thread-safe.
+  class TimeFunction
+  {
+  public:
+    virtual ~TimeFunction() = default;
+
+    virtual double
+    value(const double t) const = 0;
+  };
+
   class SpaceTimeFunction
   {
   public:
@@ -31,6 +42,8 @@ namespace sarcomere
     SpaceTimeFunction(const std::string &expression,
                       const unsigned int n_components,
                       const std::string &entry);
+    // One component, the same at every point: function(t).
+    explicit SpaceTimeFunction(std::shared_ptr<const TimeFunction> function);
     ~SpaceTimeFunction();
 
     double
@@ -55,9 +68,10 @@ namespace sarcomere
     };
 
   private:
-    const std::string  expression;
-    const unsigned int n;
-    const std::string  entry;
+    const std::string                         expression;
+    const unsigned int                        n;
+    const std::string                         entry;
+    const std::shared_ptr<const TimeFunction> time_function;
     mutable Threads::ThreadLocalStorage<std::shared_ptr<FunctionParser<3>>>
       parsers;
   };
