@@ -38,12 +38,11 @@ namespace sarcomere
     fibres.parse_parameters(prm, directory);
     active_law = create_active_law(prm, active_law_name);
     activation.parse_parameters(prm, directory);
-    boundary_conditions.parse_parameters(prm);
+    boundary_conditions.parse_parameters(prm, directory);
     cavities = parse_cavity_parameters(prm);
     coupling = create_coupling(prm, coupling_name);
     time.parse_parameters(prm);
-    boundary_conditions.check_times =
-      sample_times(time.end_time, time.time_step);
+    boundary_conditions.set_run_time(time.end_time, time.time_step);
     if (coupling)
       {
         std::vector<std::string> names;

@@ -2,9 +2,19 @@
 
 #include <sarcomere/boundary_conditions/boundary_conditions.h>
 #include <sarcomere/utilities/input.h>
+#include <sarcomere/utilities/time_series.h>
 
 namespace sarcomere
 {
+  namespace
+  {
+    using PressureSource = BoundaryConditionParameters::PressureSource;
+    const NamedChoice<PressureSource> pressure_source_choice(
+      {{"expression", PressureSource::expression},
+       {"time series", PressureSource::time_series},
+       {"benchmark 2025", PressureSource::benchmark_2025}});
+  } // namespace
+
   void
   BoundaryConditionParameters::declare_parameters(ParameterHandler &prm)
   {
@@ -28,11 +38,32 @@ namespace sarcomere
                         "",
                         Patterns::List(Patterns::Integer(0, 255)),
                         "Boundary ids carrying the follower pressure.");
+      prm.declare_entry("Pressure source",
+                        "expression",
+                        Patterns::Selection(pressure_source_choice.pattern()),
+                        "Where the follower pressure comes from: the "
+                        "expression Pressure, the time series Pressure file, "
+                        "or benchmark 2025, the ODE of the 2025 cardiac "
+                        "elastodynamics benchmark with the constants of the "
+                        "subsection Benchmark 2025 (doc/benchmark_loads.md).");
       prm.declare_entry("Pressure",
                         "0",
                         Patterns::Anything(),
                         "Follower pressure p(x, y, z, t) on those ids, acting "
-                        "against the outward normal [stress unit].");
+                        "against the outward normal [stress unit] (Pressure "
+                        "source = expression).");
+      prm.declare_entry("Pressure file",
+                        "",
+                        Patterns::Anything(),
+                        "With Pressure source = time series: a text file of "
+                        "two columns, time [time unit] and pressure [stress "
+                        "unit], one row per line ('#' starts a comment), the "
+                        "times increasing and covering [0, Time/End time]; "
+                        "linear between the rows, the same on every "
+                        "Pressure boundary id (doc/inputs.md).");
+      prm.enter_subsection("Benchmark 2025");
+      BenchmarkPressureParameters::declare_parameters(prm);
+      prm.leave_subsection();
       const double max = Patterns::Double::max_double_value;
       prm.declare_entry("Robin normal boundary ids",
                         "",
@@ -69,7 +100,8 @@ namespace sarcomere
   }
 
   void
-  BoundaryConditionParameters::parse_parameters(ParameterHandler &prm)
+  BoundaryConditionParameters::parse_parameters(ParameterHandler  &prm,
+                                                const std::string &directory)
   {
     prm.enter_subsection("Boundary conditions");
     {
@@ -118,7 +150,39 @@ namespace sarcomere
       for (const int id : Utilities::string_to_int(
              Utilities::split_string_list(prm.get("Pressure boundary ids"))))
         pressure_ids.insert(id);
-      pressure       = prm.get("Pressure");
+      pressure = prm.get("Pressure");
+      pressure_source =
+        pressure_source_choice(prm.get("Pressure source"),
+                               "Boundary conditions/Pressure source");
+      pressure_file = prm.get("Pressure file");
+      prm.enter_subsection("Benchmark 2025");
+      benchmark_pressure.parse_parameters(prm);
+      prm.leave_subsection();
+      pressure_time_function.reset();
+      switch (pressure_source)
+        {
+          case PressureSource::expression:
+            AssertThrow(pressure_file.empty(),
+                        ExcMessage("Boundary conditions/Pressure file is "
+                                   "given, but Pressure source = expression "
+                                   "does not read it: set Pressure source = "
+                                   "time series."));
+            break;
+          case PressureSource::time_series:
+            AssertThrow(!pressure_file.empty(),
+                        ExcMessage("Boundary conditions/Pressure source = "
+                                   "time series needs Boundary "
+                                   "conditions/Pressure file."));
+            pressure_file = resolve_path(directory, pressure_file);
+            pressure_time_function =
+              std::make_shared<TimeSeries>(pressure_file,
+                                           "Boundary conditions/Pressure file");
+            break;
+          case PressureSource::benchmark_2025:
+            pressure_time_function = std::make_shared<BenchmarkPressure>(
+              benchmark_pressure, "Boundary conditions/Benchmark 2025");
+            break;
+        }
       const auto ids = [&](const std::string &entry) {
         std::set<types::boundary_id> result;
         for (const int id : Utilities::string_to_int(
@@ -180,12 +244,32 @@ namespace sarcomere
         check_times,
         "Boundary conditions/Dirichlet displacement (on boundary id " +
           std::to_string(id) + ")");
-    if (!pressure_ids.empty())
+    if (!pressure_ids.empty() && !pressure_time_function)
       check_finite(*make_function_parser<3>(
                      pressure, 1, "x,y,z,t", "Boundary conditions/Pressure"),
                    boundary_vertex_points(triangulation, pressure_ids),
                    check_times,
                    "Boundary conditions/Pressure");
+  }
+
+  std::unique_ptr<SpaceTimeFunction>
+  BoundaryConditionParameters::make_pressure() const
+  {
+    if (pressure_time_function)
+      return std::make_unique<SpaceTimeFunction>(pressure_time_function);
+    return std::make_unique<SpaceTimeFunction>(pressure,
+                                               1,
+                                               "Boundary conditions/Pressure");
+  }
+
+  void
+  BoundaryConditionParameters::set_run_time(const double end_time,
+                                            const double time_step)
+  {
+    check_times = sample_times(end_time, time_step);
+    if (const auto *series =
+          dynamic_cast<const TimeSeries *>(pressure_time_function.get()))
+      series->check_covers(end_time, "Time/End time");
   }
 
   FollowerPressureResponse

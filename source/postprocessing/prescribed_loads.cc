@@ -11,10 +11,7 @@ namespace sarcomere
   {
     const Scene &scene = access.scene();
     if (!scene.boundary_conditions.pressure_ids.empty())
-      pressure =
-        std::make_unique<SpaceTimeFunction>(scene.boundary_conditions.pressure,
-                                            1,
-                                            "Boundary conditions/Pressure");
+      pressure = scene.boundary_conditions.make_pressure();
     tension = scene.active_law->prescribes_tension();
   }
 

@@ -14,7 +14,7 @@ namespace sarcomere
     public:
       FollowerPressure(const BoundaryConditionParameters &bc)
         : ids(bc.pressure_ids)
-        , pressure(bc.pressure, 1, "Boundary conditions/Pressure")
+        , pressure(bc.make_pressure())
       {}
 
       bool
@@ -32,8 +32,8 @@ namespace sarcomere
           {
             const Tensor<2, 3> F = unit_symmetric_tensor<3>() + face.grad_u[q];
             const FollowerPressureResponse load =
-              follower_pressure(pressure.value(fe.quadrature_point(q),
-                                               face.step.t_new),
+              follower_pressure(pressure->value(fe.quadrature_point(q),
+                                                face.step.t_new),
                                 F,
                                 fe.normal_vector(q),
                                 face.tangent);
@@ -57,8 +57,8 @@ namespace sarcomere
       }
 
     private:
-      const std::set<types::boundary_id> ids;
-      const SpaceTimeFunction            pressure;
+      const std::set<types::boundary_id>       ids;
+      const std::unique_ptr<SpaceTimeFunction> pressure;
     };
 
     // A spring-dashpot support (eq. 4.4) with the velocity (u - u_old)/dt

@@ -9,6 +9,9 @@
 #include <deal.II/fe/component_mask.h>
 #include <deal.II/grid/tria.h>
 
+#include <sarcomere/boundary_conditions/benchmark_pressure.h>
+#include <sarcomere/utilities/space_time_function.h>
+
 #include <algorithm>
 #include <array>
 #include <map>
@@ -27,7 +30,21 @@ namespace sarcomere
     std::map<types::boundary_id, std::array<bool, 3>> dirichlet;
     std::string                  dirichlet_displacement; // u_D(x, y, z, t)
     std::set<types::boundary_id> pressure_ids;
-    std::string                  pressure; // p(x, y, z, t)
+    // Where p comes from: the expression p(x, y, z, t), a time series file
+    // (time, value) or the 2025 benchmark's ODE (doc/benchmark_loads.md).
+    enum class PressureSource
+    {
+      expression,
+      time_series,
+      benchmark_2025
+    };
+    PressureSource              pressure_source = PressureSource::expression;
+    std::string                 pressure;      // p(x, y, z, t)
+    std::string                 pressure_file; // resolved against the scene
+    BenchmarkPressureParameters benchmark_pressure;
+    // p(t) of a time series or of the benchmark, made by parse_parameters()
+    // (nullptr for the expression).
+    std::shared_ptr<const TimeFunction> pressure_time_function;
     // Spring-dashpot (Robin) supports (eq. 4.4): normal only, and in all
     // directions, with stiffness k [stress/length] and damping c
     // [stress time/length].
@@ -40,13 +57,26 @@ namespace sarcomere
 
     static void
     declare_parameters(ParameterHandler &prm);
+    // Relative file names resolve against `directory` (the scene's folder);
+    // a time series is read here.
     void
-    parse_parameters(ParameterHandler &prm);
+    parse_parameters(ParameterHandler &prm, const std::string &directory);
+
+    // The follower pressure p(x, t) of the chosen source, for the boundary
+    // term and the statistics.
+    std::unique_ptr<SpaceTimeFunction>
+    make_pressure() const;
 
     // Times at which check_against() evaluates the expressions (e.g.
     // sample_times() of the Time subsection); set by the scene. Empty: the
     // expressions are evaluated at t = 0 only.
     std::vector<double> check_times;
+
+    // Sets check_times to sample_times(end_time, time_step) and checks that
+    // a pressure time series covers [0, end_time]; the error names the
+    // entry, the file and Time/End time.
+    void
+    set_run_time(const double end_time, const double time_step);
 
     // Every id named above must exist on the mesh, and the expressions must
     // be finite where they act, at every time of check_times: the Dirichlet
