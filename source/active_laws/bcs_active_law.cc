@@ -12,6 +12,8 @@ namespace sarcomere
     const NamedChoice<BCSTimeScheme>
       scheme_choice({{"backward Euler", BCSTimeScheme::backward_euler},
                      {"midpoint", BCSTimeScheme::midpoint}});
+    const NamedChoice<bool> command_choice({{"piecewise constant", false},
+                                            {"benchmark 2025", true}});
   } // namespace
 
   void
@@ -53,7 +55,9 @@ namespace sarcomere
     prm.declare_entry("mu",
                       "70",
                       Patterns::Double(-max, max),
-                      "Viscosity of the contractile branch mu [Pa s], > 0.");
+                      "Viscosity of the contractile branch mu [Pa s], > 0 "
+                      "(>= 0 with a rigid series element: mu = 0 gives "
+                      "sigma1D = tau_c).");
     prm.declare_entry("Series element",
                       "true",
                       Patterns::Bool(),
@@ -64,6 +68,40 @@ namespace sarcomere
                       Patterns::Selection(scheme_choice.pattern()),
                       "Implicit integration of the sarcomere ODEs "
                       "(doc/bcs_time_discretisation.md).");
+    prm.declare_entry(
+      "Electrical command",
+      "piecewise constant",
+      Patterns::Selection(command_choice.pattern()),
+      "The command u(t): piecewise constant, +katp while depolarised and "
+      "-krs otherwise, from the Activation subsection; or benchmark 2025, "
+      "the smooth a(t) = alpha_max f + alpha_min (1 - f), f = S+(t - t_sys) "
+      "S-(t - t_dias), of the 2025 cardiac elastodynamics benchmark, the "
+      "same everywhere (subsection Benchmark 2025; katp, krs and the "
+      "Activation subsection are then not used). doc/benchmark_loads.md.");
+    prm.enter_subsection("Benchmark 2025");
+    {
+      prm.declare_entry("alpha_max",
+                        "5",
+                        Patterns::Double(-max, max),
+                        "alpha_max, a(t) in systole (f = 1) [1/s].");
+      prm.declare_entry("alpha_min",
+                        "-30",
+                        Patterns::Double(-max, max),
+                        "alpha_min, a(t) in diastole (f = 0) [1/s].");
+      prm.declare_entry("t_sys",
+                        "0.16",
+                        Patterns::Double(-max, max),
+                        "Start of systole t_sys [s].");
+      prm.declare_entry("t_dias",
+                        "0.484",
+                        Patterns::Double(-max, max),
+                        "Start of diastole t_dias [s], > t_sys.");
+      prm.declare_entry("gamma",
+                        "0.005",
+                        Patterns::Double(-max, max),
+                        "Width gamma of the tanh steps [s], > 0.");
+    }
+    prm.leave_subsection();
     prm.declare_entry("Initial condition",
                       "0; 0",
                       Patterns::Anything(),
@@ -97,7 +135,19 @@ namespace sarcomere
           message = message.substr(9);
         AssertThrow(false, ExcMessage(message));
       }
-    law               = std::make_unique<BCSLaw>(p, scheme);
+    law = std::make_unique<BCSLaw>(p, scheme);
+    if (command_choice(prm.get("Electrical command"), "Electrical command"))
+      {
+        prm.enter_subsection("Benchmark 2025");
+        const double alpha_max = prm.get_double("alpha_max");
+        const double alpha_min = prm.get_double("alpha_min");
+        const double t_sys     = prm.get_double("t_sys");
+        const double t_dias    = prm.get_double("t_dias");
+        const double gamma     = prm.get_double("gamma");
+        prm.leave_subsection();
+        smooth_command = std::make_unique<SigmoidCommand>(
+          alpha_max, alpha_min, t_sys, t_dias, gamma, "Benchmark 2025");
+      }
     initial_condition = make_function_parser<3>(prm.get("Initial condition"),
                                                 2,
                                                 "x,y,z",
@@ -167,13 +217,19 @@ namespace sarcomere
     BCSResponse response;
     try
       {
-        response = law->update(to_state(state),
-                               fibre_strain,
-                               step.t_old,
-                               step.t_new,
-                               BCSActivation{point.depolarization_time,
-                                             point.action_potential_duration,
-                                             point.heart_period});
+        response = smooth_command ?
+                     law->update(to_state(state),
+                                 fibre_strain,
+                                 step.t_old,
+                                 step.t_new,
+                                 *smooth_command) :
+                     law->update(to_state(state),
+                                 fibre_strain,
+                                 step.t_old,
+                                 step.t_new,
+                                 BCSActivation{point.depolarization_time,
+                                               point.action_potential_duration,
+                                               point.heart_period});
       }
     catch (const ExcBCSLocalSolveFailed &exc)
       {
@@ -188,4 +244,5 @@ namespace sarcomere
 SARCOMERE_REGISTER_ACTIVE_LAW(sarcomere::BCSActiveLaw,
                               "BCS",
                               "the Bestel-Clement-Sorine sarcomere law, "
-                              "driven by the Activation subsection.")
+                              "driven by the Activation subsection (or by "
+                              "the benchmark's a(t)).")

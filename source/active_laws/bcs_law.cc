@@ -124,110 +124,6 @@ namespace sarcomere
       return (x > 0.) ? 1. : ((x < 0.) ? -1. : 0.);
     }
 
-    // A piece of the step on which u is constant: length, |u| and |u|_+.
-    struct Segment
-    {
-      double length, abs_u, pos_u;
-    };
-
-    // The command over one step [t0, t1]: either the pieces of constant u
-    // of (C1) for an activation (doc §2, exact), or one piece with the
-    // averages (E1).
-    class StepCommand
-    {
-    public:
-      StepCommand(const double         t0,
-                  const double         t1,
-                  const BCSActivation &activation,
-                  const double         katp,
-                  const double         krs)
-        : t0(t0)
-        , t1(t1)
-        , activation(&activation)
-        , average{0., 0.}
-        , katp(katp)
-        , krs(krs)
-      {}
-
-      StepCommand(const ElectricalCommand &command, const double dt)
-        : t0(0.)
-        , t1(dt)
-        , activation(nullptr)
-        , average(command)
-        , katp(0.)
-        , krs(0.)
-      {}
-
-      // Calls f(segment) for the pieces of [t0, t1] in order. The switch
-      // times Td + k hp and Td + k hp + APD are computed from the beat index
-      // k, so that neighbouring pieces share their end points; pieces of
-      // zero length are skipped, so a switch that moves through t0 or t1
-      // changes the pieces continuously. No allocation.
-      template <typename F>
-      void
-      for_each_segment(F &&f) const
-      {
-        if (activation == nullptr)
-          {
-            f(Segment{t1 - t0, average.abs_u, average.pos_u});
-            return;
-          }
-        const double Td   = activation->depolarization_time;
-        const double APD  = activation->action_potential_duration;
-        const double hp   = activation->heart_period;
-        double       t    = t0;
-        const auto   emit = [&](const double end, const bool depolarized) {
-          const double e = std::min(end, t1);
-          if (e > t)
-            {
-              f(Segment{e - t,
-                        depolarized ? katp : krs,
-                        depolarized ? katp : 0.});
-              t = e;
-            }
-        };
-        if (t < Td)
-          emit(Td, false);
-        if (t1 > Td)
-          // Start one beat early: a floor() off by one ulp only produces
-          // empty pieces.
-          for (double k = std::max(std::floor((t - Td) / hp) - 1., 0.); t < t1;
-               k += 1.)
-            {
-              emit(Td + k * hp + APD, true);
-              emit(Td + (k + 1.) * hp, false);
-            }
-      }
-
-      // No depolarised time in [t0, t1]: then kc and tau_c only decay.
-      bool
-      at_rest() const
-      {
-        return activation ? !(t1 > activation->depolarization_time) :
-                            !(average.pos_u > 0.);
-      }
-
-      // The averages (E1) over the step.
-      ElectricalCommand
-      averages() const
-      {
-        if (activation == nullptr)
-          return average;
-        ElectricalCommand c{0., 0.};
-        for_each_segment([&](const Segment &segment) {
-          c.abs_u += segment.length * segment.abs_u;
-          c.pos_u += segment.length * segment.pos_u;
-        });
-        return {c.abs_u / (t1 - t0), c.pos_u / (t1 - t0)};
-      }
-
-    private:
-      const double               t0, t1;
-      const BCSActivation *const activation;
-      const ElectricalCommand    average;
-      const double               katp, krs;
-    };
-
     // What the step computes for a given mean contractile rate v: kc, tau_c
     // and sigma_1D at t_{n+1} (for the series element: the stress that the
     // Maxwell branch (MP5) predicts, to be matched with Es (e1D - ec)), and
@@ -259,12 +155,15 @@ namespace sarcomere
     //   kc_b  = kc_a E + phi1 h n0 k0 |u|+,
     //   tau_b = tau_a E + phi1 h n0 sigma0 |u|+
     //           + h v (kc_a E + (phi1 - phi2) h n0 k0 |u|+).
+    // On a piece of one sign of a smooth command, with the means of |u| and
+    // |u|_+, kc_b and (for kc v = 0) tau_b stay exact when alpha = 0
+    // (doc/benchmark_loads.md, L3).
     KineticsState
-    advance_kinetics(const BCSParameters &prm,
-                     const Segment       &segment,
-                     const double         v,
-                     const double         s,
-                     const KineticsState &a)
+    advance_kinetics(const BCSParameters  &prm,
+                     const CommandSegment &segment,
+                     const double          v,
+                     const double          s,
+                     const KineticsState  &a)
     {
       const double       h    = segment.length;
       const double       rate = segment.abs_u + prm.alpha * std::abs(v);
@@ -318,7 +217,8 @@ namespace sarcomere
         , mean_strain_rate((e1d_new - old.fibre_strain) / dt)
       {
         if (scheme == BCSTimeScheme::midpoint)
-          command.for_each_segment([&](const Segment &) { ++n_segments; });
+          command.for_each_segment(
+            [&](const CommandSegment &) { ++n_segments; });
         // (MP5): e1D interpolated through (t_{n-1}, t_n, t_{n+1}),
         // de1D/dt(t) = mean_strain_rate + curvature (2 (t - t_n) - dt),
         // or linearly (curvature = 0) without a previous step.
@@ -397,7 +297,7 @@ namespace sarcomere
           {
             // tau_{n+1} is needed before the walk: a first pass.
             KineticsState end = k;
-            command.for_each_segment([&](const Segment &segment) {
+            command.for_each_segment([&](const CommandSegment &segment) {
               end = advance_kinetics(prm, segment, v, s, end);
             });
             w       = (trial_stress - end.tau) / prm.mu;
@@ -406,7 +306,7 @@ namespace sarcomere
           }
         double sigma = old_stress, dsigma = 0., dsigma_dw = 0., dsigma_de = 0.;
         double t = 0.; // time since t_n
-        command.for_each_segment([&](const Segment &segment) {
+        command.for_each_segment([&](const CommandSegment &segment) {
           const double        h = segment.length;
           const KineticsState b = advance_kinetics(prm, segment, v, s, k);
           t += h;
@@ -419,11 +319,11 @@ namespace sarcomere
                   w_known = true;
                 }
               // (MP4): dtau/dt at b from (B2) with the rate r_b.
-              const double theta  = 2. * t / dt - 1.;
-              const double r_b    = v * (1. - theta) + w * theta;
-              const double rate   = segment.abs_u + prm.alpha * std::abs(r_b);
+              const double theta = 2. * t / dt - 1.;
+              const double r_b   = v * (1. - theta) + w * theta;
+              const double rate = segment.end_abs_u + prm.alpha * std::abs(r_b);
               const double taudot = -rate * b.tau + r_b * b.kc +
-                                    prm.n0 * prm.sigma0 * segment.pos_u;
+                                    prm.n0 * prm.sigma0 * segment.end_pos_u;
               const double dtaudot_dr = -prm.alpha * sign(r_b) * b.tau + b.kc;
               const double dtaudot_dv =
                 -rate * b.dtau + r_b * b.dkc + dtaudot_dr * (1. - theta);
@@ -652,7 +552,15 @@ namespace sarcomere
     require(alpha >= 0 && std::isfinite(alpha), "alpha", ">= 0", alpha);
     require(n0 >= 0 && n0 <= 1, "n0", "in [0, 1]", n0);
     require(Es > 0 && std::isfinite(Es), "Es", "> 0", Es);
-    require(mu > 0 && std::isfinite(mu), "mu", "> 0", mu);
+    // A rigid series element needs no viscosity: mu = 0 gives sigma_1D =
+    // tau_c (B4), the benchmark's active stress (doc/benchmark_loads.md).
+    if (series_element)
+      require(mu > 0 && std::isfinite(mu), "mu", "> 0", mu);
+    else
+      require(mu >= 0 && std::isfinite(mu),
+              "mu",
+              ">= 0 with a rigid series element",
+              mu);
   }
 
 
@@ -743,6 +651,23 @@ namespace sarcomere
     const double      dt = t_new - t_old;
     const StepCommand command(
       t_old, t_new, activation, parameters.katp, parameters.krs);
+    const LocalProblem problem(parameters, scheme, old, e1d_new, command, dt);
+    return solve(parameters, problem, old, e1d_new, dt);
+  }
+
+
+
+  BCSResponse
+  BCSLaw::update(const BCSState       &old,
+                 const double          e1d_new,
+                 const double          t_old,
+                 const double          t_new,
+                 const SigmoidCommand &smooth_command) const
+  {
+    AssertThrow(t_new > t_old,
+                ExcMessage("BCS law: the time step must be > 0"));
+    const double       dt = t_new - t_old;
+    const StepCommand  command(t_old, t_new, smooth_command);
     const LocalProblem problem(parameters, scheme, old, e1d_new, command, dt);
     return solve(parameters, problem, old, e1d_new, dt);
   }

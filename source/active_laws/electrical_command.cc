@@ -74,6 +74,56 @@ namespace sarcomere
 
 
 
+  SigmoidCommand::SigmoidCommand(const double       alpha_max,
+                                 const double       alpha_min,
+                                 const double       t_sys,
+                                 const double       t_dias,
+                                 const double       gamma,
+                                 const std::string &entry)
+    : alpha_max(alpha_max)
+    , alpha_min(alpha_min)
+    , pulse(t_sys, t_dias, gamma, entry)
+  {
+    AssertThrow(std::isfinite(alpha_max) && std::isfinite(alpha_min),
+                ExcMessage(entry + ": alpha_max and alpha_min must be finite "
+                                   "numbers."));
+    // Outside [begin, end] a = alpha_min to round-off: no sign change.
+    zeros = sign_changes([this](const double t) { return value(t); },
+                         pulse.begin(),
+                         pulse.end(),
+                         gamma / 16.);
+  }
+
+
+
+  double
+  SigmoidCommand::value(const double t) const
+  {
+    const double f = pulse.value(t);
+    return alpha_max * f + alpha_min * (1. - f);
+  }
+
+
+
+  CommandSegment
+  SigmoidCommand::segment(const double t0, const double t1) const
+  {
+    // (L2): the mean of a over [t0, t1]; a has one sign there, that of its
+    // value in the middle, so the mean of |a| is |mean of a|.
+    const double h = t1 - t0;
+    const double mean =
+      alpha_min + (alpha_max - alpha_min) * pulse.integral(t0, t1) / h;
+    const bool   positive = value(t0 + 0.5 * h) > 0.;
+    const double end      = value(t1);
+    return {h,
+            std::abs(mean),
+            positive ? std::abs(mean) : 0.,
+            std::abs(end),
+            std::max(end, 0.)};
+  }
+
+
+
   bool
   is_depolarized(const double t,
                  const double depolarization_time,

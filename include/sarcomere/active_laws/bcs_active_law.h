@@ -23,10 +23,11 @@ namespace sarcomere
     void
     parse_parameters(ParameterHandler &prm) override;
 
+    // Td, APD and hp drive the piecewise constant command only.
     bool
     uses_activation() const override
     {
-      return true;
+      return !smooth_command;
     }
 
     std::vector<std::string>
@@ -66,6 +67,7 @@ namespace sarcomere
 
   private:
     std::unique_ptr<BCSLaw>            law;
+    std::unique_ptr<SigmoidCommand>    smooth_command;    // nullptr: (C1)
     std::unique_ptr<FunctionParser<3>> initial_condition; // kc; tau_c
   };
 } // namespace sarcomere

@@ -30,8 +30,9 @@ namespace sarcomere
 
     /**
      * Throws ExcMessage naming the offending parameter, e.g.
-     * "BCS law: mu must be > 0 (got -1)", if mu, Es, katp or krs is not
-     * > 0, sigma0, k0 or alpha is not >= 0, or n0 is not in [0, 1].
+     * "BCS law: mu must be > 0 (got -1)", if mu (>= 0 with a rigid series
+     * element), Es, katp or krs is not > 0, sigma0, k0 or alpha is not
+     * >= 0, or n0 is not in [0, 1].
      */
     void
     check() const;
@@ -128,6 +129,19 @@ namespace sarcomere
            const double         t_old,
            const double         t_new,
            const BCSActivation &activation) const;
+
+    /**
+     * The same with the smooth command a(t) of the 2025 benchmark (L1 of
+     * doc/benchmark_loads.md), split at its sign changes. With alpha = 0,
+     * kc = 0 (k0 = 0) and the mid-point scheme, tau_c is the exact solution
+     * of (B2) at t_new (L3).
+     */
+    BCSResponse
+    update(const BCSState       &old,
+           const double          e1d_new,
+           const double          t_old,
+           const double          t_new,
+           const SigmoidCommand &command) const;
 
     /**
      * The same over a step of length dt > 0 with the command known only by
