@@ -3,7 +3,7 @@
 # both after the test suite): installs BUILD_DIR into a fresh prefix, checks
 # that it holds every header of include/sarcomere unchanged, and compiles
 # each header on its own, included twice and nothing else, without the
-# precompiled header (target installed_headers; 59 translation units, about
+# precompiled header (target installed_headers; 62 translation units, about
 # eight minutes on two cores without a compiler cache). A header that misses
 # an include fails.
 #   scripts/check_headers.sh [BUILD_DIR]     (default build, configured)
