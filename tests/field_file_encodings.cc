@@ -3,12 +3,15 @@
 // UInt32 and UInt64 headers; Float64, Float32, Int32, UInt8, Int64 arrays)
 // and the XDMF/HDF5 file give the same points, cells and arrays; and on the
 // Land Problem 3 coarse mesh the fibres of the VTU and the XDMF file,
-// matched to the vertices by coordinates, are those of the text file.
+// matched to the vertices by coordinates, are those of the text file. The
+// quadrilaterals of the XDMF file's facet grid follow its volume cells, with
+// their tags (face i has tag i % 3) and -1 on the volume cells.
 #include <sarcomere/io/field_file.h>
 #include <sarcomere/io/mesh_field.h>
 #include <sarcomere/mesh/mesh.h>
 #include <sarcomere/scene.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests.h"
@@ -89,8 +92,22 @@ main()
   double points = xdmf.points.size() == reference.points.size() ? 0 : 1;
   for (unsigned int i = 0; i < xdmf.points.size() && points == 0; ++i)
     points = std::max(points, xdmf.points[i].distance(reference.points[i]));
-  deallog << "xdmf: points " << verdict(points, 0) << ", cells "
-          << (xdmf.cells == reference.cells ? "same" : "DIFFERENT");
+  const std::size_t n_volume = reference.cells.size();
+  deallog << "xdmf: points " << verdict(points, 0) << ", volume cells "
+          << (xdmf.cells.size() > n_volume &&
+                  std::equal(reference.cells.begin(),
+                             reference.cells.end(),
+                             xdmf.cells.begin()) ?
+                "same" :
+                "DIFFERENT");
+  bool tags_as_written = xdmf.cell_array("facet_tags") != nullptr;
+  for (std::size_t c = 0; c < xdmf.cells.size() && tags_as_written; ++c)
+    tags_as_written = xdmf.cell_array("facet_tags")->values[c] ==
+                        (c < n_volume ? -1. : double((c - n_volume) % 3)) &&
+                      xdmf.cell_types[c] == (c < n_volume ? 12u : 9u);
+  deallog << ", facet grid '" << xdmf.facet_grids.at(0).name << "' of "
+          << xdmf.cells.size() - n_volume << " quadrilaterals, tags as "
+          << "written: " << (tags_as_written ? "yes" : "NO");
   for (const std::string array : {"fibres", "depolarization_time", "label"})
     deallog << ", " << array << ' '
             << verdict(difference(xdmf.point_array(array),

@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
-#include <set>
 
 namespace sarcomere
 {
@@ -119,7 +118,6 @@ namespace sarcomere
 
       // Volume cells on distinct corners, faces that are faces of them.
       std::map<std::vector<unsigned int>, std::size_t> volume_cells;
-      std::set<std::vector<unsigned int>>              faces;
       for (std::size_t c = 0; c < field.cells.size(); ++c)
         if (const unsigned int n = volume_cell_corners(field.cell_types[c]))
           {
@@ -129,23 +127,53 @@ namespace sarcomere
               fail("the volume cells " + std::to_string(at->second) + " and " +
                    std::to_string(c) +
                    " (counted from 0) have the same corners");
-            for (const auto &face :
-                 n == 4 ? tetrahedron_faces : hexahedron_faces)
-              faces.insert(corner_set(field.cells[c], face));
           }
       if (volume_cells.empty())
         return;
+      const std::vector<unsigned int> neighbours = volume_cells_at_faces(field);
       for (std::size_t c = 0; c < field.cells.size(); ++c)
-        if (field.cell_types[c] == 5 || field.cell_types[c] == 9)
-          if (faces.count(
-                first_corners(field.cells[c], field.cells[c].size())) == 0)
-            fail(std::string(field.cell_types[c] == 5 ? "the triangle" :
-                                                        "the quadrilateral") +
-                 " " + std::to_string(c) +
-                 " (counted from 0 among the cells) is no face of a volume "
-                 "cell; boundary faces must be faces of the mesh");
+        if ((field.cell_types[c] == 5 || field.cell_types[c] == 9) &&
+            neighbours[c] == 0)
+          fail(field.cell_name(c) +
+               " is no face of a volume cell; boundary faces must be faces of "
+               "the mesh");
     }
   } // namespace
+
+  std::string
+  FieldFile::cell_name(const std::size_t c) const
+  {
+    const unsigned int type = cell_types[c];
+    const std::string  what = type == 5 ? "the triangle" :
+                              type == 9 ? "the quadrilateral" :
+                              volume_cell_corners(type) > 0 ? "the volume cell" :
+                                                              "the cell";
+    for (auto grid = facet_grids.rbegin(); grid != facet_grids.rend(); ++grid)
+      if (c >= grid->first_cell)
+        return what + " " + std::to_string(c - grid->first_cell) +
+               " (counted from 0) of the facet grid '" + grid->name + "'";
+    return what + " " + std::to_string(c) + " (counted from 0 among the cells)";
+  }
+
+  std::vector<unsigned int>
+  volume_cells_at_faces(const FieldFile &file)
+  {
+    std::map<std::vector<unsigned int>, unsigned int> faces;
+    for (std::size_t c = 0; c < file.cells.size(); ++c)
+      if (const unsigned int n = volume_cell_corners(file.cell_types[c]))
+        for (const auto &face : n == 4 ? tetrahedron_faces : hexahedron_faces)
+          ++faces[corner_set(file.cells[c], face)];
+    std::vector<unsigned int> result(file.cells.size(), 0);
+    for (std::size_t c = 0; c < file.cells.size(); ++c)
+      if (file.cell_types[c] == 5 || file.cell_types[c] == 9)
+        {
+          const auto at =
+            faces.find(first_corners(file.cells[c], file.cells[c].size()));
+          if (at != faces.end())
+            result[c] = at->second;
+        }
+    return result;
+  }
 
   void
   fail_reading(const std::string &format,

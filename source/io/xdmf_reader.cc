@@ -3,8 +3,9 @@
 // with Center = Node or Cell, DataItems with Format = HDF
 // ("file.h5:/dataset", relative to the XDMF file) or XML (inline numbers).
 // Attributes of grids without a Topology of their own (functions that
-// xi:include the mesh, time series) count as the mesh's; grids of facet
-// tags (a Topology of faces) are skipped.
+// xi:include the mesh, time series) count as the mesh's. The triangles or
+// quadrilaterals of grids of facet tags (on the mesh's points) follow the
+// volume cells, with their attributes as cell data.
 #include <deal.II/base/exceptions.h>
 
 #include <sarcomere/io/field_file.h>
@@ -39,6 +40,10 @@ namespace sarcomere
                            {"Hexahedron", {12, 8}},
                            {"Hexahedron_20", {25, 20}},
                            {"Hexahedron_27", {29, 27}}};
+
+    // XDMF topology types of faces (facet tags): their VTK type and nodes.
+    const std::map<std::string, std::pair<unsigned int, unsigned int>>
+      face_topologies = {{"Triangle", {5, 3}}, {"Quadrilateral", {9, 4}}};
 
     // HDF5 prints its errors to stderr unless told not to: silent while
     // this lives (the reader says what is wrong), as before afterwards.
@@ -118,25 +123,46 @@ namespace sarcomere
         return node.get<std::string>("<xmlattr>." + name, "");
       }
 
-      // The numbers of the DataItem of `node` and its Dimensions.
+      // The numbers of the DataItem of `node` and its Dimensions; with
+      // `unsigned_max`, the largest value of its unsigned integer type (-1
+      // if its numbers are of another type).
       std::vector<double>
       data_item(const ptree              &node,
                 const std::string        &what,
-                std::vector<std::size_t> &dimensions) const;
+                std::vector<std::size_t> &dimensions,
+                double                   *unsigned_max = nullptr) const;
 
       std::vector<double>
       read_hdf5(const std::string        &location,
                 const std::string        &what,
-                std::vector<std::size_t> &dimensions) const;
+                std::vector<std::size_t> &dimensions,
+                double                   &unsigned_max) const;
+
+      // The point indices of the Topology `topology` with `nodes` nodes per
+      // cell, appended to `cells` as cells of VTK type `vtk_type`.
+      void
+      read_topology(const ptree       &topology,
+                    const std::string &what,
+                    const unsigned int vtk_type,
+                    const unsigned int nodes,
+                    FieldFile         &result) const;
 
       const std::string           file;
       const std::filesystem::path directory;
     };
 
+    // The largest value of an unsigned integer type of `bytes` bytes.
+    double
+    largest_unsigned(const std::size_t bytes)
+    {
+      return std::ldexp(1., 8 * bytes) - 1.;
+    }
+
     std::vector<double>
     XdmfReader::read_hdf5(const std::string        &location,
                           const std::string        &what,
-                          std::vector<std::size_t> &dimensions) const
+                          std::vector<std::size_t> &dimensions,
+                          double                   &unsigned_max) const
     {
       const auto colon = location.rfind(':');
       if (colon == std::string::npos || colon == 0)
@@ -189,6 +215,12 @@ namespace sarcomere
                           " cannot be read as numbers";
               dimensions.assign(dims.begin(), dims.end());
             }
+          const hid_t type = H5Dget_type(data);
+          unsigned_max     = H5Tget_class(type) == H5T_INTEGER &&
+                             H5Tget_sign(type) == H5T_SGN_NONE ?
+                               largest_unsigned(H5Tget_size(type)) :
+                               -1.;
+          H5Tclose(type);
           H5Sclose(space);
           H5Dclose(data);
         }
@@ -201,7 +233,8 @@ namespace sarcomere
     std::vector<double>
     XdmfReader::data_item(const ptree              &node,
                           const std::string        &what,
-                          std::vector<std::size_t> &dimensions) const
+                          std::vector<std::size_t> &dimensions,
+                          double                   *unsigned_max) const
     {
       const auto item = node.get_child_optional("DataItem");
       if (!item)
@@ -239,6 +272,7 @@ namespace sarcomere
       if (format.empty())
         format = "XML";
       std::vector<double> values;
+      double              largest = -1; // of an unsigned integer type
       const std::string   content = [&] {
         std::string text = item->data();
         const auto  b    = text.find_first_not_of(" \t\r\n");
@@ -260,11 +294,20 @@ namespace sarcomere
                      "number");
               values.push_back(value);
             }
+          if (attribute(*item, "NumberType") == "UInt" ||
+              attribute(*item, "NumberType") == "UChar")
+            {
+              const std::string precision = attribute(*item, "Precision");
+              largest                     = largest_unsigned(
+                precision.empty() ?
+                  (attribute(*item, "NumberType") == "UChar" ? 1 : 4) :
+                  std::strtoul(precision.c_str(), nullptr, 10));
+            }
         }
       else if (format == "HDF")
         {
           std::vector<std::size_t> stored;
-          values = read_hdf5(content, what, stored);
+          values = read_hdf5(content, what, stored, largest);
           // (N, 3) is not (3, N): the shapes must agree, not only the sizes.
           if (without_ones(stored) != without_ones(declared))
             fail(what + ": the DataItem's Dimensions '" +
@@ -281,7 +324,40 @@ namespace sarcomere
              " numbers, but its Dimensions '" + attribute(*item, "Dimensions") +
              "' need " + std::to_string(n) + " (truncated data?)");
       dimensions = declared;
+      if (unsigned_max != nullptr)
+        *unsigned_max = largest;
       return values;
+    }
+
+    void
+    XdmfReader::read_topology(const ptree       &topology,
+                              const std::string &what,
+                              const unsigned int vtk_type,
+                              const unsigned int nodes,
+                              FieldFile         &result) const
+    {
+      std::vector<std::size_t> dims;
+      const auto               connectivity = data_item(topology, what, dims);
+      if (dims.back() != nodes || connectivity.size() % nodes != 0)
+        fail(what + "'s DataItem does not have " + std::to_string(nodes) +
+             " nodes per cell");
+      for (std::size_t c = 0; c < connectivity.size() / nodes; ++c)
+        {
+          std::vector<unsigned int> cell(nodes);
+          for (unsigned int v = 0; v < nodes; ++v)
+            {
+              const double p = connectivity[nodes * c + v];
+              if (p != std::floor(p))
+                fail("cell " + std::to_string(c) + " of " + what +
+                     " has a point index that is not an integer");
+              if (!(p >= 0 && p < result.points.size()))
+                fail("cell " + std::to_string(c) + " of " + what +
+                     " refers to a point that does not exist");
+              cell[v] = static_cast<unsigned int>(p);
+            }
+          result.cells.push_back(cell);
+          result.cell_types.push_back(vtk_type);
+        }
     }
 
     FieldFile
@@ -362,68 +438,114 @@ namespace sarcomere
         const ptree &topology = mesh->get_child("Topology");
         const auto [vtk_type, nodes] =
           volume_topologies.at(topology_type(topology));
-        const auto connectivity = data_item(topology, "the Topology", dims);
-        if (dims.back() != nodes || connectivity.size() % nodes != 0)
-          fail("the Topology's DataItem does not have " +
-               std::to_string(nodes) + " nodes per cell");
-        for (std::size_t c = 0; c < connectivity.size() / nodes; ++c)
-          {
-            std::vector<unsigned int> cell(nodes);
-            for (unsigned int v = 0; v < nodes; ++v)
-              {
-                const double p = connectivity[nodes * c + v];
-                if (p != std::floor(p))
-                  fail("cell " + std::to_string(c) +
-                       " of the Topology has a point index that is not an "
-                       "integer");
-                if (!(p >= 0 && p < result.points.size()))
-                  fail("cell " + std::to_string(c) +
-                       " of the Topology refers to a point that does not "
-                       "exist");
-                cell[v] = static_cast<unsigned int>(p);
-              }
-            result.cells.push_back(cell);
-            result.cell_types.push_back(vtk_type);
-          }
+        read_topology(topology, "the Topology", vtk_type, nodes, result);
       }
 
+      // The attributes, and the faces of the facet grids after the volume
+      // cells. Cell data of the mesh cover the volume cells, those of a
+      // facet grid its faces: `first` and `count` of each array's cells.
+      const std::size_t n_volume_cells = result.cells.size();
+      struct CellArray
+      {
+        FieldArray  array;
+        std::size_t first, count;
+      };
+      std::vector<CellArray> cell_arrays;
+      const auto             has_cell_array = [&](const std::string &name) {
+        return std::any_of(cell_arrays.begin(),
+                           cell_arrays.end(),
+                           [&](const CellArray &a) {
+                             return a.array.name == name;
+                           });
+      };
       for (const ptree *grid : grids)
         {
-          const auto topology = grid->get_child_optional("Topology");
-          if (grid != mesh && topology &&
-              volume_topologies.count(topology_type(*topology)) == 0)
-            continue; // facet tags
+          const auto  topology = grid->get_child_optional("Topology");
+          std::size_t first = 0, count = n_volume_cells;
+          const bool  facets =
+            grid != mesh && topology &&
+            volume_topologies.count(topology_type(*topology)) == 0;
+          const std::string grid_name =
+            "the facet grid '" + attribute(*grid, "Name") + "'";
+          if (facets)
+            {
+              const auto face = face_topologies.find(topology_type(*topology));
+              if (face == face_topologies.end())
+                continue; // edges or points
+              // Facet tags refer to the mesh's points: a Geometry
+              // Reference or an xi:include of the mesh's Geometry.
+              const auto geometry = grid->get_child_optional("Geometry");
+              if (geometry && geometry->get_child_optional("DataItem"))
+                fail(grid_name +
+                     " has a Geometry of its own; facet tags must refer to "
+                     "the points of the mesh");
+              first = result.cells.size();
+              read_topology(*topology,
+                            "the Topology of " + grid_name,
+                            face->second.first,
+                            face->second.second,
+                            result);
+              count = result.cells.size() - first;
+              result.facet_grids.push_back({attribute(*grid, "Name"), first});
+            }
           for (const auto &[name, child] : *grid)
             if (name == "Attribute")
               {
                 FieldArray array;
                 array.name               = attribute(child, "Name");
                 std::string       center = attribute(child, "Center");
-                const std::string what   = "the Attribute '" + array.name + "'";
+                const std::string what =
+                  "the Attribute '" + array.name + "'" +
+                  (facets ? " of " + grid_name : std::string());
                 if (center.empty())
                   center = "Node";
-                if (center != "Node" && center != "Cell")
+                if ((center != "Node" && center != "Cell") ||
+                    (facets && center != "Cell"))
                   continue;
-                auto &arrays =
-                  center == "Node" ? result.point_data : result.cell_data;
-                if ((center == "Node" ?
-                       result.point_array(array.name) :
-                       result.cell_array(array.name)) != nullptr)
+                if (center == "Node" ?
+                      result.point_array(array.name) != nullptr :
+                      has_cell_array(array.name))
                   continue; // later times of a time series
-                array.values = data_item(child, what, dims);
+                double largest = -1;
+                array.values   = data_item(child, what, dims, &largest);
                 const std::size_t n =
-                  center == "Node" ? result.points.size() : result.cells.size();
+                  center == "Node" ? result.points.size() : count;
                 if (dims[0] != n)
                   fail(what + " (Center = " + center + ") has " +
-                       std::to_string(dims[0]) + " tuples, but the mesh has " +
-                       std::to_string(n) +
+                       std::to_string(dims[0]) + " tuples, but " +
+                       (facets ? grid_name : std::string("the mesh")) +
+                       " has " + std::to_string(n) +
                        (center == "Node" ? " points" : " cells"));
                 array.n_components =
                   array.values.size() / std::max<std::size_t>(n, 1);
                 if (n == 0)
                   array.n_components = 1;
-                arrays.push_back(std::move(array));
+                // FEniCS marks the facets without a tag (the interior
+                // ones) with the largest value of the unsigned type: no
+                // tag, -1.
+                if (facets && largest > 0)
+                  std::replace(array.values.begin(),
+                               array.values.end(),
+                               largest,
+                               -1.);
+                if (center == "Node")
+                  result.point_data.push_back(std::move(array));
+                else
+                  cell_arrays.push_back({std::move(array), first, count});
               }
+        }
+      // Cell data over all cells: -1 where an array has no values (the
+      // faces for the mesh's arrays, the volume cells and the other facet
+      // grids for a facet grid's), as the export of the mesh writes them.
+      for (CellArray &a : cell_arrays)
+        {
+          const unsigned int  k = a.array.n_components;
+          std::vector<double> values(k * result.cells.size(), -1.);
+          std::copy(a.array.values.begin(),
+                    a.array.values.end(),
+                    values.begin() + k * a.first);
+          a.array.values = std::move(values);
+          result.cell_data.push_back(std::move(a.array));
         }
       return result;
     }

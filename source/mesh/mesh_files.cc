@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <deal.II/base/tensor.h>
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
 
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 namespace sarcomere
 {
@@ -111,7 +113,7 @@ namespace sarcomere
               AssertThrow(v == std::floor(v) && v >= -1 && v < 255,
                           ExcMessage(named + ": its array '" + name + "' (" +
                                      entry + ") holds " + std::to_string(v) +
-                                     " at cell " + std::to_string(i) +
+                                     " at " + file.cell_name(i) +
                                      ", not an id from 0 to 254 (or -1)."));
             }
         }
@@ -129,6 +131,12 @@ namespace sarcomere
     std::vector<CellData<3>> cells;
     SubCellData              faces;
     bool                     hexahedra = false, tetrahedra = false;
+    // Only boundary faces take boundary ids: a tagged face between two
+    // volume cells is an error (the interior facets FEniCS lists carry no
+    // tag, -1).
+    const std::vector<unsigned int> neighbours = boundary_ids != nullptr ?
+                                                   volume_cells_at_faces(file) :
+                                                   std::vector<unsigned int>();
     for (std::size_t c = 0; c < file.cells.size(); ++c)
       {
         const auto        &points  = file.cells[c];
@@ -138,6 +146,19 @@ namespace sarcomere
             CellData<3> cell(corners);
             for (unsigned int v = 0; v < corners; ++v)
               cell.vertices[v] = points[corners == 8 ? hex[v] : v];
+            // deal.II needs positively oriented tetrahedra; FEniCS orders
+            // the corners of a cell by their numbers, which leaves about
+            // half of them negative. Two corners swapped reverse it.
+            if (corners == 4)
+              {
+                const auto  &x = file.points;
+                const auto  &p = cell.vertices;
+                const double volume =
+                  (x[p[1]] - x[p[0]]) *
+                  cross_product_3d(x[p[2]] - x[p[0]], x[p[3]] - x[p[0]]);
+                if (volume < 0)
+                  std::swap(cell.vertices[1], cell.vertices[2]);
+              }
             cell.material_id = material_ids != nullptr ?
                                  static_cast<types::material_id>(
                                    std::max(0., material_ids->values[c])) :
@@ -148,6 +169,15 @@ namespace sarcomere
         else if ((file.cell_types[c] == 9 || file.cell_types[c] == 5) &&
                  boundary_ids != nullptr && boundary_ids->values[c] >= 0)
           {
+            AssertThrow(
+              neighbours[c] == 1,
+              ExcMessage(
+                named + ": " + file.cell_name(c) + " has the boundary id " +
+                std::to_string(static_cast<int>(boundary_ids->values[c])) +
+                " (Mesh/Boundary id array '" + parameters.boundary_id_array +
+                "'), but it is an interior face of the "
+                "mesh; only boundary faces take boundary "
+                "ids."));
             const unsigned int n = file.cell_types[c] == 9 ? 4 : 3;
             CellData<2>        face(n);
             for (unsigned int v = 0; v < n; ++v)

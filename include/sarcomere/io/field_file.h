@@ -35,6 +35,21 @@ namespace sarcomere
     std::vector<FieldArray>                point_data; // one tuple per point
     std::vector<FieldArray>                cell_data;  // one tuple per cell
 
+    // XDMF: the grids of faces (facet tags), whose triangles or
+    // quadrilaterals follow the volume cells in `cells`: the grid's Name
+    // and its first cell. Empty for a VTU file.
+    struct FacetGrid
+    {
+      std::string name;
+      std::size_t first_cell;
+    };
+    std::vector<FacetGrid> facet_grids;
+
+    // Cell c for messages, e.g. "the triangle 12 (counted from 0 among the
+    // cells)"; a cell of an XDMF facet grid is counted within its grid.
+    std::string
+    cell_name(const std::size_t c) const;
+
     // The array `name` of point_data or cell_data, nullptr if there is none.
     const FieldArray *
     point_array(const std::string &name) const;
@@ -51,6 +66,12 @@ namespace sarcomere
   // first), 0 for any other cell.
   unsigned int
   volume_cell_corners(const unsigned int type);
+
+  // For each cell of `file` that is a triangle or a quadrilateral: the
+  // number of its volume cells of which it is a face (0: it is no face of
+  // the mesh, 1: a boundary face, 2: an interior face); 0 for other cells.
+  std::vector<unsigned int>
+  volume_cells_at_faces(const FieldFile &file);
 
   // The dimension of cells of VTK type `type` (0 to 3), or -1 for a number
   // that is no VTK cell type.
