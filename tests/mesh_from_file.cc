@@ -51,6 +51,7 @@ main()
   // test go first.
   std::filesystem::remove("first.vtu");
   std::filesystem::remove("second.vtu");
+  std::filesystem::remove("xdmf.vtu");
   std::string output;
   int status = run_sarcomere(scene + "run --write-mesh first.vtu", output);
   deallog << "export: exit status " << status << ", " << piece("first.vtu")
