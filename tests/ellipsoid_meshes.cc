@@ -1,5 +1,6 @@
 // The meshes of the truncated ellipsoid of the ventricle: hexahedra and Gmsh
-// tetrahedra (doc/geometry.md). Each section below was a test program of its
+// tetrahedra (doc/geometry.md), and the hexahedra in the geometry of the
+// 2025 elastodynamics benchmark. Each section below was a test program of its
 // own; its lines in the output carry its name.
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_q.h>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "ellipsoid_surface.h"
@@ -329,6 +331,267 @@ namespace gmsh_meshes_check
   }
 } // namespace gmsh_meshes_check
 
+// The same builder in the geometry and orientation of the 2025 cardiac
+// elastodynamics benchmark: long axis x, radii 25, 90 (endocardium) and 35,
+// 97 mm (epicardium), the base the cone between the rims at x = 90 * 5/17
+// and 97 * 5/20 mm, boundary ids 1, 2, 3 as in its mesh
+// (meshes/arostica2025/). Boundary vertices on their surfaces, the chart
+// gradients, and under refinement with MappingQ(2) the cavity volume (the
+// endocardium closed by the plane of its rim), the wall volume and the three
+// areas against their exact values; the areas of the benchmark's own
+// tetrahedral mesh (tests/data/arostica2025_reference.txt) for comparison.
+namespace benchmark_hex_mesh_check
+{
+  using namespace sarcomere;
+
+  namespace
+  {
+    TruncatedEllipsoid
+    benchmark_geometry()
+    {
+      TruncatedEllipsoid g;
+      g.endo_short = 25;
+      g.endo_long  = 90;
+      g.epi_short  = 35;
+      g.epi_long   = 97;
+      g.base_z     = 90. * 5. / 17.;
+      g.epi_base_z = 97. * 5. / 20.;
+      g.long_axis  = 0;
+      g.base_id    = 3;
+      return g;
+    }
+
+    const TruncatedEllipsoid benchmark = benchmark_geometry();
+
+    // The radius of the base rim of the ellipsoid t.
+    double
+    rim_radius(const double t)
+    {
+      const double h = benchmark.base_height(t), rl = benchmark.long_radius(t);
+      return benchmark.short_radius(t) * std::sqrt(1. - h * h / (rl * rl));
+    }
+
+    // To first order: |g| / |grad g| for the ellipsoids, the distance from
+    // the straight line between the rims in the meridian plane for the base.
+    double
+    distance_from_surface(const Point<3> &x, const types::boundary_id id)
+    {
+      const double r = std::hypot(x[1], x[2]);
+      if (id == benchmark.base_id)
+        {
+          const double h0 = benchmark.base_height(0), a0 = rim_radius(0);
+          const double dh = benchmark.base_height(1) - h0,
+                       da = rim_radius(1) - a0;
+          return std::abs((x[0] - h0) * da - (r - a0) * dh) /
+                 std::hypot(dh, da);
+        }
+      const double t  = id == TruncatedEllipsoid::endocardium_id ? 0. : 1.;
+      const double rs = benchmark.short_radius(t),
+                   rl = benchmark.long_radius(t);
+      const double g  = r * r / (rs * rs) + x[0] * x[0] / (rl * rl) - 1.;
+      return std::abs(g) /
+             std::hypot(2. * r / (rs * rs), 2. * x[0] / (rl * rl));
+    }
+
+    // The exact areas: the ellipsoid t from the apex to its rim,
+    // 2 pi int rs sin u |dX/du| du over u from acos(h / rl) to pi (Gauss,
+    // exact to round-off), and the lateral area of the conical base.
+    double
+    cap_area(const double t)
+    {
+      const double rs    = benchmark.short_radius(t),
+                   rl    = benchmark.long_radius(t);
+      const double    u0 = std::acos(benchmark.base_height(t) / rl);
+      const QGauss<1> gauss(40);
+      double          area = 0;
+      for (unsigned int q = 0; q < gauss.size(); ++q)
+        {
+          const double u = u0 + (numbers::PI - u0) * gauss.point(q)[0];
+          area += gauss.weight(q) * (numbers::PI - u0) * 2. * numbers::PI * rs *
+                  std::sin(u) * std::hypot(rl * std::sin(u), rs * std::cos(u));
+        }
+      return area;
+    }
+
+    double
+    base_area()
+    {
+      const double a0 = rim_radius(0), a1 = rim_radius(1);
+      return numbers::PI * (a0 + a1) *
+             std::hypot(benchmark.base_height(1) - benchmark.base_height(0),
+                        a1 - a0);
+    }
+
+    struct Measures
+    {
+      double                               cavity = 0, wall = 0;
+      std::map<types::boundary_id, double> area;
+    };
+
+    // With `mapping`: the wall volume, the boundary areas, and the cavity
+    // volume V = -1/3 int_endo (x - x_rim) . n dA (n the outward normal of
+    // the wall; (x - x_rim) . n = 0 on the plane that closes the cavity).
+    Measures
+    measure(const Triangulation<3> &tria, const Mapping<3> &mapping)
+    {
+      const FE_Q<3>   fe(1);
+      FEValues<3>     fe_values(mapping, fe, QGauss<3>(4), update_JxW_values);
+      FEFaceValues<3> fe_face_values(mapping,
+                                     fe,
+                                     QGauss<2>(4),
+                                     update_quadrature_points |
+                                       update_normal_vectors |
+                                       update_JxW_values);
+      const Point<3>  x_rim(benchmark.base_height(0), 0, 0);
+      Measures        m;
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          fe_values.reinit(cell);
+          for (const unsigned int q : fe_values.quadrature_point_indices())
+            m.wall += fe_values.JxW(q);
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              {
+                fe_face_values.reinit(cell, f);
+                const types::boundary_id id = cell->face(f)->boundary_id();
+                for (const unsigned int q :
+                     fe_face_values.quadrature_point_indices())
+                  {
+                    m.area[id] += fe_face_values.JxW(q);
+                    if (id == TruncatedEllipsoid::endocardium_id)
+                      m.cavity -= (fe_face_values.quadrature_point(q) - x_rim) *
+                                  fe_face_values.normal_vector(q) *
+                                  fe_face_values.JxW(q) / 3.;
+                  }
+              }
+        }
+      return m;
+    }
+  } // namespace
+
+  void
+  run()
+  {
+    const double exact_cavity = benchmark.cap_volume(0);
+    const std::map<types::boundary_id, double> exact_area = {
+      {TruncatedEllipsoid::endocardium_id, cap_area(0)},
+      {TruncatedEllipsoid::epicardium_id, cap_area(1)},
+      {benchmark.base_id, base_area()}};
+    deallog << "rims at x = " << benchmark.base_height(0) << " (endocardium), "
+            << benchmark.base_height(1) << " mm (epicardium); exact cavity "
+            << "volume " << exact_cavity << " mm^3, wall volume "
+            << benchmark.wall_volume() << " mm^3, areas (endo, epi, base) "
+            << exact_area.at(1) << ", " << exact_area.at(2) << ", "
+            << exact_area.at(3) << " mm^2" << std::endl;
+
+    // The benchmark's own mesh, flat triangles.
+    {
+      std::ifstream in(std::string(SARCOMERE_SOURCE_DIR) +
+                       "/tests/data/arostica2025_reference.txt");
+      deallog << "tetrahedral mesh of the benchmark: area relative errors";
+      for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] != '#')
+          {
+            std::istringstream words(line);
+            int                tag, n;
+            double             area;
+            words >> tag >> n >> area;
+            deallog << ' ' << tag << ": "
+                    << area * 1e6 / exact_area.at(tag) - 1.;
+          }
+      deallog << std::endl;
+    }
+
+    Triangulation<3> tria;
+    make_truncated_ellipsoid(tria, benchmark, 1, 1);
+    // Vertices on their surfaces, generated and refined.
+    for (unsigned int k = 0; k < 3; ++k)
+      {
+        std::map<types::boundary_id, double> distance;
+        for (const auto &face : tria.active_face_iterators())
+          if (face->at_boundary())
+            for (const unsigned int v : face->vertex_indices())
+              distance[face->boundary_id()] =
+                std::max(distance[face->boundary_id()],
+                         distance_from_surface(face->vertex(v),
+                                               face->boundary_id()));
+        deallog << "refined " << k << " times: boundary ids";
+        for (const auto &[id, d] : distance)
+          deallog << ' ' << int(id) << " (vertices within 1e-10 mm: "
+                  << (d < 1e-10 ? "yes" : "no") << ")";
+        deallog << std::endl;
+        tria.refine_global(1);
+      }
+
+    // Chart gradients against finite differences along the mesh edges.
+    {
+      make_truncated_ellipsoid(tria, benchmark, 1, 1);
+      for (const types::manifold_id id : {TruncatedEllipsoid::polar_manifold_id,
+                                          TruncatedEllipsoid::apex_manifold_id})
+        {
+          double max_error = 0;
+          for (const auto &cell : tria.active_cell_iterators())
+            if (cell->manifold_id() == id)
+              for (const unsigned int l : cell->line_indices())
+                {
+                  const Manifold<3> &manifold = tria.get_manifold(id);
+                  const Point<3>     x1       = cell->line(l)->vertex(0);
+                  const Point<3>     x2       = cell->line(l)->vertex(1);
+                  const Tensor<1, 3> tangent =
+                    manifold.get_tangent_vector(x1, x2);
+                  const double   epsilon = 1e-6;
+                  const Point<3> x_epsilon =
+                    manifold.get_intermediate_point(x1, x2, epsilon);
+                  max_error =
+                    std::max(max_error,
+                             ((x_epsilon - x1) / epsilon - tangent).norm() /
+                               tangent.norm());
+                }
+          deallog << "manifold " << int(id)
+                  << ": tangent vs finite difference, relative error < 1e-4: "
+                  << (max_error < 1e-4 ? "yes" : "no") << std::endl;
+        }
+    }
+
+    // Volumes and areas under refinement, with their orders.
+    make_truncated_ellipsoid(tria, benchmark, 1, 1);
+    const MappingQ<3> mapping(2);
+    Measures          previous;
+    for (unsigned int level = 0; level < 4; ++level)
+      {
+        if (level > 0)
+          tria.refine_global(1);
+        const Measures m     = measure(tria, mapping);
+        const auto     error = [](const double value, const double exact) {
+          return std::abs(value - exact) / exact;
+        };
+        const auto report = [&](const std::string &name,
+                                const double       value,
+                                const double       before,
+                                const double       exact) {
+          deallog << ", " << name << ' ' << value << " (error "
+                  << error(value, exact);
+          if (level > 0)
+            deallog << ", order "
+                    << std::log2(error(before, exact) / error(value, exact));
+          deallog << ')';
+        };
+        deallog << tria.n_active_cells() << " cells, MappingQ(2)";
+        report("cavity volume", m.cavity, previous.cavity, exact_cavity);
+        report("wall volume", m.wall, previous.wall, benchmark.wall_volume());
+        deallog << std::endl;
+        deallog << tria.n_active_cells() << " cells, MappingQ(2), areas";
+        for (const auto &[id, exact] : exact_area)
+          report(std::to_string(id),
+                 m.area.at(id),
+                 level > 0 ? previous.area.at(id) : 0.,
+                 exact);
+        deallog << std::endl;
+        previous = m;
+      }
+  }
+} // namespace benchmark_hex_mesh_check
+
 int
 main()
 {
@@ -338,5 +601,8 @@ main()
   deallog.pop();
   deallog.push("gmsh_meshes");
   gmsh_meshes_check::run();
+  deallog.pop();
+  deallog.push("benchmark_hex_mesh");
+  benchmark_hex_mesh_check::run();
   deallog.pop();
 }

@@ -20,7 +20,7 @@ namespace
                         const dealii::types::boundary_id id)
   {
     using sarcomere::TruncatedEllipsoid;
-    if (id == TruncatedEllipsoid::base_id)
+    if (id == geometry.base_id)
       return std::abs(x[2] - geometry.base_z);
     const double t = id == TruncatedEllipsoid::endocardium_id ? 0. : 1.;
     const double a = geometry.short_radius(t), c = geometry.long_radius(t);

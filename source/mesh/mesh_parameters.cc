@@ -27,8 +27,9 @@ namespace sarcomere
                         "array of its faces, material ids from the Material "
                         "id array (doc/inputs.md); "
                         "truncated ellipsoid: the hexahedral left-ventricle "
-                        "wall of Land et al. 2015 (base 0, endocardium 1, "
-                        "epicardium 2).");
+                        "wall of Land et al. 2015 or of the 2025 "
+                        "elastodynamics benchmark (endocardium 1, epicardium "
+                        "2, base Ellipsoid base boundary id).");
       prm.declare_entry("Lower corner",
                         "0, 0, 0",
                         Patterns::List(Patterns::Double(), 3, 3),
@@ -70,11 +71,18 @@ namespace sarcomere
                         Patterns::Double(0, 0.4),
                         "Random displacement of interior vertices, as a "
                         "fraction of the local cell size (patch tests) [-].");
+      prm.declare_entry("Ellipsoid long axis",
+                        "z",
+                        Patterns::Selection("x|y|z"),
+                        "The long axis of the truncated ellipsoid, from the "
+                        "apex (at minus the long radius) to the base: z "
+                        "(Land et al. 2015) or x (the 2025 elastodynamics "
+                        "benchmark; its short axes are then y and z).");
       prm.declare_entry("Ellipsoid endocardial radii",
                         "7, 17",
                         Patterns::List(Patterns::Double(0), 2, 2),
-                        "Short (x, y) and long (z) radius of the endocardium "
-                        "[length unit].");
+                        "Short and long radius of the endocardium [length "
+                        "unit].");
       prm.declare_entry("Ellipsoid epicardial radii",
                         "10, 20",
                         Patterns::List(Patterns::Double(0), 2, 2),
@@ -82,9 +90,20 @@ namespace sarcomere
                         "unit].");
       prm.declare_entry("Ellipsoid base z",
                         "5",
-                        Patterns::Double(),
-                        "Height of the base plane that truncates the "
-                        "ellipsoids [length unit].");
+                        Patterns::List(Patterns::Double(), 1, 2),
+                        "Where the base truncates the ellipsoids, along the "
+                        "long axis: one number, the height of the base plane; "
+                        "two, the heights of the endocardial and the "
+                        "epicardial rim of the base, which is the cone "
+                        "between them (the 2025 benchmark: 26.470588235294116, "
+                        "24.25 mm, i.e. 90 * 5/17 and 97 * 5/20) [length "
+                        "unit].");
+      prm.declare_entry("Ellipsoid base boundary id",
+                        "0",
+                        Patterns::Integer(0, 254),
+                        "The boundary id of the base of the truncated "
+                        "ellipsoid (3 in the mesh of the 2025 benchmark); the "
+                        "endocardium is 1, the epicardium 2.");
       prm.declare_entry("Ellipsoid transmural cells",
                         "2",
                         Patterns::Integer(1, 64),
@@ -170,7 +189,12 @@ namespace sarcomere
       ellipsoid.endo_long  = endo[1];
       ellipsoid.epi_short  = epi[0];
       ellipsoid.epi_long   = epi[1];
-      ellipsoid.base_z     = prm.get_double("Ellipsoid base z");
+      const auto base      = Utilities::string_to_double(
+        Utilities::split_string_list(prm.get("Ellipsoid base z")));
+      ellipsoid.base_z     = base[0];
+      ellipsoid.epi_base_z = base.back();
+      ellipsoid.long_axis  = prm.get("Ellipsoid long axis")[0] - 'x';
+      ellipsoid.base_id    = prm.get_integer("Ellipsoid base boundary id");
       ellipsoid_transmural_cells =
         prm.get_integer("Ellipsoid transmural cells");
       ellipsoid_surface_refinements =
@@ -182,10 +206,16 @@ namespace sarcomere
                       ExcMessage(
                         "Mesh/Ellipsoid epicardial radii must exceed the "
                         "endocardial radii."));
-          AssertThrow(std::abs(ellipsoid.base_z) < ellipsoid.endo_long,
+          AssertThrow(std::abs(ellipsoid.base_z) < ellipsoid.endo_long &&
+                        std::abs(ellipsoid.epi_base_z) < ellipsoid.epi_long,
                       ExcMessage(
-                        "Mesh/Ellipsoid base z must cut the endocardium "
-                        "(|z| < its long radius)."));
+                        "Mesh/Ellipsoid base z must cut the endocardium and "
+                        "the epicardium (heights below their long radii)."));
+          AssertThrow(ellipsoid.base_id != ellipsoid.endocardium_id &&
+                        ellipsoid.base_id != ellipsoid.epicardium_id,
+                      ExcMessage("Mesh/Ellipsoid base boundary id must "
+                                 "differ from the endocardium's (1) and the "
+                                 "epicardium's (2)."));
           AssertThrow(scaling == 1 && distortion == 0,
                       ExcMessage(
                         "Mesh/Scaling and Mesh/Distortion would move the "

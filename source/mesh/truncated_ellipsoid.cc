@@ -32,13 +32,115 @@ namespace sarcomere
     return endo_long + (epi_long - endo_long) * t;
   }
 
-  double
-  TruncatedEllipsoid::transmural_coordinate(const Point<3> &x) const
+  namespace
   {
-    const double rho2 = x[0] * x[0] + x[1] * x[1];
-    const double z2   = x[2] * x[2];
-    const double drs  = epi_short - endo_short;
-    const double drl  = epi_long - endo_long;
+    // The rims of the base in a meridian plane, (height h, radius a) on the
+    // endocardium and the epicardium, and the segment between them: its
+    // point at lambda is (h_0 + lambda dh, a_0 + lambda da), and
+    // F(lambda, t) = a^2 / rs(t)^2 + h^2 / rl(t)^2 - 1 vanishes where it
+    // meets the ellipsoid t.
+    struct BaseSegment
+    {
+      double h0, a0, dh, da;
+
+      explicit BaseSegment(const TruncatedEllipsoid &g)
+      {
+        const auto rim = [](const double h, const double rs, const double rl) {
+          AssertThrow(std::abs(h) < rl,
+                      ExcMessage("The base must cut the endocardium and the "
+                                 "epicardium (its heights below their long "
+                                 "radii)."));
+          return rs * std::sqrt(1. - h * h / (rl * rl));
+        };
+        h0 = g.base_z;
+        a0 = rim(g.base_z, g.endo_short, g.endo_long);
+        dh = g.epi_base_z - g.base_z;
+        da = rim(g.epi_base_z, g.epi_short, g.epi_long) - a0;
+      }
+
+      // lambda(t): the root of F(., t) in [0, 1] (exact at t = 0 and 1).
+      // F is quadratic in lambda, F(0, t) <= 0 (the endocardial rim lies
+      // inside the ellipsoid t), so the positive root is the one.
+      double
+      lambda(const TruncatedEllipsoid &g, const double t) const
+      {
+        if (t == 0. || t == 1.)
+          return t;
+        const double rs = g.short_radius(t), rl = g.long_radius(t);
+        const double a    = da * da / (rs * rs) + dh * dh / (rl * rl);
+        const double b    = 2. * (a0 * da / (rs * rs) + h0 * dh / (rl * rl));
+        const double c    = a0 * a0 / (rs * rs) + h0 * h0 / (rl * rl) - 1.;
+        const double root = std::sqrt(b * b - 4. * a * c);
+        // Without cancellation: -2c / (b + root) = (root - b) / 2a.
+        return b >= 0 ? -2. * c / (b + root) : (root - b) / (2. * a);
+      }
+
+      // dlambda/dt = -F_t / F_lambda at the root.
+      double
+      lambda_derivative(const TruncatedEllipsoid &g, const double t) const
+      {
+        const double l  = lambda(g, t);
+        const double rs = g.short_radius(t), rl = g.long_radius(t);
+        const double h = h0 + l * dh, r = a0 + l * da;
+        const double F_lambda = 2. * (r * da / (rs * rs) + h * dh / (rl * rl));
+        const double F_t =
+          -2. * r * r * (g.epi_short - g.endo_short) / (rs * rs * rs) -
+          2. * h * h * (g.epi_long - g.endo_long) / (rl * rl * rl);
+        return -F_t / F_lambda;
+      }
+    };
+  } // namespace
+
+  double
+  TruncatedEllipsoid::base_height(const double t) const
+  {
+    if (epi_base_z == base_z)
+      return base_z;
+    const BaseSegment segment(*this);
+    return segment.h0 + segment.lambda(*this, t) * segment.dh;
+  }
+
+  double
+  TruncatedEllipsoid::base_height_derivative(const double t) const
+  {
+    if (epi_base_z == base_z)
+      return 0.;
+    const BaseSegment segment(*this);
+    return segment.lambda_derivative(*this, t) * segment.dh;
+  }
+
+  Point<3>
+  TruncatedEllipsoid::to_axial(const Point<3> &x) const
+  {
+    return Point<3>(x[(long_axis + 1) % 3],
+                    x[(long_axis + 2) % 3],
+                    x[long_axis]);
+  }
+
+  Point<3>
+  TruncatedEllipsoid::from_axial(const Point<3> &x) const
+  {
+    return Point<3>(from_axial(Tensor<1, 3>(x)));
+  }
+
+  Tensor<1, 3>
+  TruncatedEllipsoid::from_axial(const Tensor<1, 3> &v) const
+  {
+    Tensor<1, 3> result;
+    result[(long_axis + 1) % 3] = v[0];
+    result[(long_axis + 2) % 3] = v[1];
+    result[long_axis]           = v[2];
+    return result;
+  }
+
+  double
+  TruncatedEllipsoid::transmural_coordinate(const Point<3> &space_point) const
+  {
+    const Point<3> x    = to_axial(space_point);
+    const double   rho2 = x[0] * x[0] + x[1] * x[1];
+    const double   z2   = x[2] * x[2];
+    const double   drs  = epi_short - endo_short;
+    const double   drl  = epi_long - endo_long;
     AssertThrow(rho2 + z2 > 0,
                 ExcMessage("The transmural coordinate of the origin is "
                            "undefined."));
@@ -77,21 +179,22 @@ namespace sarcomere
   }
 
   Tensor<1, 3>
-  TruncatedEllipsoid::transmural_direction(const Point<3> &x) const
+  TruncatedEllipsoid::transmural_direction(const Point<3> &space_point) const
   {
     // g(x, t) = (x^2 + y^2) / rs^2 + z^2 / rl^2 - 1 = 0 defines t(x), and
     // dg/dt < 0, so grad t = -grad_x g / (dg/dt) points along grad_x g.
-    const double       t  = transmural_coordinate(x);
+    const Point<3>     x  = to_axial(space_point);
+    const double       t  = transmural_coordinate(space_point);
     const double       rs = short_radius(t), rl = long_radius(t);
     const Tensor<1, 3> n(
       {x[0] / (rs * rs), x[1] / (rs * rs), x[2] / (rl * rl)});
-    return n / n.norm();
+    return from_axial(n / n.norm());
   }
 
   double
   TruncatedEllipsoid::cap_volume(const double t) const
   {
-    const double rs = short_radius(t), rl = long_radius(t), h = base_z;
+    const double rs = short_radius(t), rl = long_radius(t), h = base_height(t);
     return numbers::PI * rs * rs *
            ((h + rl) - (h * h * h + rl * rl * rl) / (3. * rl * rl));
   }
@@ -99,7 +202,12 @@ namespace sarcomere
   double
   TruncatedEllipsoid::wall_volume() const
   {
-    return cap_volume(1.) - cap_volume(0.);
+    if (epi_base_z == base_z)
+      return cap_volume(1.) - cap_volume(0.);
+    const BaseSegment s(*this);
+    const double      a1 = s.a0 + s.da;
+    return cap_volume(1.) - cap_volume(0.) +
+           numbers::PI * (-s.dh) * (s.a0 * s.a0 + s.a0 * a1 + a1 * a1) / 3.;
   }
 
   namespace
@@ -107,18 +215,21 @@ namespace sarcomere
     // Stereographic coordinates of the ellipsoid t, seen from its far pole
     // (0, 0, rl) and scaled so that the base circle is s = |(xi, eta)| = 1.
     // With T(t) = tan(theta_base / 2), theta = pi - u the angle from the
-    // apex, cos(theta_base) = -base_z / rl, and tau = T s = tan(theta / 2):
+    // apex, cos(theta_base) = -h(t) / rl, and tau = T s = tan(theta / 2):
     //   x = 2 rs T xi / D,  y = 2 rs T eta / D,  z = rl - 2 rl / D,
     //   D = 1 + T^2 (xi^2 + eta^2),
     // i.e. x = rs sin(u) cos(v), ..., z = rl cos(u) with sin(theta) =
     // 2 tau / (1 + tau^2). The map is rational, hence smooth through the
-    // apex (xi = eta = 0), and conformal for a sphere.
+    // apex (xi = eta = 0), and conformal for a sphere. The base rim of the
+    // ellipsoid t, at height h(t), is s = 1: cos(theta_base) = -h(t) / rl.
+    // The charts work in the axial frame; push forward and pull back turn
+    // it into space.
     double
     stereographic_scale(const TruncatedEllipsoid &geometry, const double t)
     {
-      const double c = geometry.base_z / geometry.long_radius(t);
+      const double c = geometry.base_height(t) / geometry.long_radius(t);
       AssertThrow(std::abs(c) < 1,
-                  ExcMessage("The base plane must cut every ellipsoid of the "
+                  ExcMessage("The base must cut every ellipsoid of the "
                              "wall."));
       return std::sqrt((1. + c) / (1. - c));
     }
@@ -132,16 +243,17 @@ namespace sarcomere
       const double rs = geometry.short_radius(t), rl = geometry.long_radius(t);
       const double T = stereographic_scale(geometry, t);
       const double D = 1. + T * T * (xi * xi + eta * eta);
-      return Point<3>(2. * rs * T * xi / D,
-                      2. * rs * T * eta / D,
-                      rl - 2. * rl / D);
+      return geometry.from_axial(Point<3>(2. * rs * T * xi / D,
+                                          2. * rs * T * eta / D,
+                                          rl - 2. * rl / D));
     }
 
     Point<3>
     stereographic_pull_back(const TruncatedEllipsoid &geometry,
-                            const Point<3>           &x)
+                            const Point<3>           &space_point)
     {
-      const double t  = geometry.transmural_coordinate(x);
+      const Point<3> x = geometry.to_axial(space_point);
+      const double   t = geometry.transmural_coordinate(space_point);
       const double rs = geometry.short_radius(t), rl = geometry.long_radius(t);
       // 1 - z / rl = 2 / D on the ellipsoid t.
       const double denominator =
@@ -149,7 +261,7 @@ namespace sarcomere
       return Point<3>(x[0] / denominator, x[1] / denominator, t);
     }
 
-    // Columns: derivatives of the push forward by xi, eta, t.
+    // Columns: derivatives of the push forward by xi, eta, t (in space).
     DerivativeForm<1, 3, 3>
     stereographic_gradient(const TruncatedEllipsoid &geometry,
                            const Point<3>           &chart_point)
@@ -159,10 +271,12 @@ namespace sarcomere
       const double rs = geometry.short_radius(t), rl = geometry.long_radius(t);
       const double drs = geometry.epi_short - geometry.endo_short;
       const double drl = geometry.epi_long - geometry.endo_long;
-      const double c   = geometry.base_z / rl;
-      const double dc  = -geometry.base_z * drl / (rl * rl);
-      const double T   = stereographic_scale(geometry, t);
-      const double dT  = dc / (T * (1. - c) * (1. - c));
+      const double h   = geometry.base_height(t);
+      const double c   = h / rl;
+      const double dc =
+        (geometry.base_height_derivative(t) * rl - h * drl) / (rl * rl);
+      const double T  = stereographic_scale(geometry, t);
+      const double dT = dc / (T * (1. - c) * (1. - c));
       const double A = 2. * rs * T, dA = 2. * (drs * T + rs * dT);
       const double q    = xi * xi + eta * eta;
       const double D    = 1. + T * T * q;
@@ -179,7 +293,15 @@ namespace sarcomere
       J[2][0] = 2. * rl * D_xi / (D * D);
       J[2][1] = 2. * rl * D_eta / (D * D);
       J[2][2] = drl - 2. * drl / D + 2. * rl * D_t / (D * D);
-      return J;
+      DerivativeForm<1, 3, 3> space_J;
+      for (unsigned int j = 0; j < 3; ++j)
+        {
+          const Tensor<1, 3> column =
+            geometry.from_axial(Tensor<1, 3>({J[0][j], J[1][j], J[2][j]}));
+          for (unsigned int i = 0; i < 3; ++i)
+            space_J[i][j] = column[i];
+        }
+      return space_J;
     }
 
     // Chart (xi, eta, t): used on the column of cells around the apex,
@@ -222,7 +344,7 @@ namespace sarcomere
 
     // Chart (s, v, t) with xi = s cos v, eta = s sin v, periodic in v: used
     // on all other cells. Averages keep t (endocardium, epicardium) and s = 1
-    // (base plane z = base_z), so new boundary points are exact.
+    // (the base), so new boundary points are exact.
     class EllipsoidPolarManifold : public ChartManifold<3, 3, 3>
     {
     public:
@@ -370,7 +492,7 @@ namespace sarcomere
             else if (std::abs(height) < 1e-12)
               face->set_boundary_id(TruncatedEllipsoid::epicardium_id);
             else
-              face->set_boundary_id(TruncatedEllipsoid::base_id);
+              face->set_boundary_id(geometry.base_id);
           }
 
     // 4. Map the vertices onto the ellipsoidal wall and attach the charts.
@@ -387,14 +509,15 @@ namespace sarcomere
   }
 
   Tensor<1, 3>
-  helix_fibre_direction(const Point<3>           &x,
+  helix_fibre_direction(const Point<3>           &space_point,
                         const TruncatedEllipsoid &geometry,
                         const double              alpha_endo_degrees,
                         const double              alpha_epi_degrees)
   {
-    const double t  = geometry.transmural_coordinate(x);
-    const double rs = geometry.short_radius(t), rl = geometry.long_radius(t);
-    const double rho = std::hypot(x[0], x[1]);
+    const Point<3> x  = geometry.to_axial(space_point);
+    const double   t  = geometry.transmural_coordinate(space_point);
+    const double   rs = geometry.short_radius(t), rl = geometry.long_radius(t);
+    const double   rho = std::hypot(x[0], x[1]);
 
     // (u, v) on the ellipsoid t: sin(u) = rho / rs, cos(u) = z / rl.
     const double u  = std::atan2(rho / rs, x[2] / rl);
@@ -415,6 +538,6 @@ namespace sarcomere
       (alpha_endo_degrees + (alpha_epi_degrees - alpha_endo_degrees) * t) *
       numbers::PI / 180.;
     Tensor<1, 3> f = std::sin(alpha) * e_u + std::cos(alpha) * e_v;
-    return f / f.norm();
+    return geometry.from_axial(f / f.norm());
   }
 } // namespace sarcomere
