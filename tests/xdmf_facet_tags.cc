@@ -7,16 +7,14 @@
 // tests/make_arostica2025_reference.py from the HDF5 datasets directly.
 // Section `bad_input`: small inline XDMF files with one error each; every
 // one is an exception whose message names the file.
-#include <deal.II/base/parameter_handler.h>
 #include <deal.II/grid/tria.h>
-
-#include <sarcomere/mesh/mesh.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "arostica2025_mesh.h"
 #include "tests.h"
 
 namespace
@@ -25,30 +23,11 @@ namespace
 
   const std::string source = SARCOMERE_SOURCE_DIR;
 
-  // The mesh of the Mesh entries `entries` (Type = file), relative file
-  // names resolved against `directory`.
-  void
-  read_mesh(const std::string &entries,
-            const std::string &directory,
-            Triangulation<3>  &triangulation)
-  {
-    ParameterHandler prm;
-    MeshParameters::declare_parameters(prm);
-    prm.parse_input_from_string("subsection Mesh\n set Type = file\n" +
-                                entries + "end\n");
-    MeshParameters parameters;
-    parameters.parse_parameters(prm, directory);
-    make_mesh(parameters, triangulation);
-  }
-
   void
   arostica2025()
   {
     Triangulation<3> triangulation;
-    read_mesh(" set File name = ellipsoid_0.005.xdmf\n"
-              " set Boundary id array = f\n",
-              source + "/meshes/arostica2025",
-              triangulation);
+    read_arostica2025_mesh(triangulation);
     deallog << "arostica2025: " << triangulation.n_vertices() << " vertices, "
             << triangulation.n_active_cells() << " tetrahedra" << std::endl;
 
@@ -89,11 +68,10 @@ namespace
           words >> tag >> r.n >> r.area >> r.x_min >> r.x_max;
           const Surface &s = surfaces[tag];
           deallog << "arostica2025: tag " << tag << ": " << s.n
-                  << " faces (reference " << r.n << "), area "
-                  << s.area * 1e6 << " mm^2, relative difference to the "
+                  << " faces (reference " << r.n << "), area " << s.area * 1e6
+                  << " mm^2, relative difference to the "
                   << "reference < 1e-12: "
-                  << (std::abs(s.area - r.area) < 1e-12 * r.area ? "yes" :
-                                                                   "NO")
+                  << (std::abs(s.area - r.area) < 1e-12 * r.area ? "yes" : "NO")
                   << ", x from " << s.x_min * 1e3 << " to " << s.x_max * 1e3
                   << " mm, as the reference: "
                   << (s.x_min == r.x_min && s.x_max == r.x_max ? "yes" : "NO")
@@ -102,7 +80,7 @@ namespace
   }
 
   // Two tetrahedra that share the face (1, 2, 3).
-  const std::string points = "0 0 0  1 0 0  0 1 0  0 0 1  1 1 1";
+  const std::string points     = "0 0 0  1 0 0  0 1 0  0 0 1  1 1 1";
   const std::string tetrahedra = "0 1 2 3  1 2 3 4";
 
   // An XDMF file of the two tetrahedra and a facet grid of triangles
@@ -147,9 +125,10 @@ namespace
     Triangulation<3> triangulation;
     try
       {
-        read_mesh(" set File name = " + file + "\n set Boundary id array = f\n",
-                  std::filesystem::current_path().string(),
-                  triangulation);
+        read_mesh_file(" set File name = " + file +
+                         "\n set Boundary id array = f\n",
+                       std::filesystem::current_path().string(),
+                       triangulation);
         std::map<int, unsigned int> ids;
         for (const auto &face : triangulation.active_face_iterators())
           if (face->at_boundary())

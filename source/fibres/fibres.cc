@@ -2,6 +2,7 @@
 
 #include <sarcomere/activation/activation.h>
 #include <sarcomere/fibres/fibres.h>
+#include <sarcomere/fibres/transmural_coordinate.h>
 #include <sarcomere/io/mesh_field.h>
 #include <sarcomere/utilities/input.h>
 
@@ -18,24 +19,54 @@ namespace sarcomere
   {
     prm.enter_subsection("Fibres");
     {
-      prm.declare_entry("Source",
-                        "expression",
-                        Patterns::Selection("expression|file|ellipsoid helix"),
-                        "Where the fibres come from: the Direction expression; "
-                        "the File name; or the rule of Land et al. 2015 on the "
-                        "truncated ellipsoid of the Mesh subsection, helix "
-                        "angle alpha = alpha_endo + (alpha_epi - alpha_endo) t "
-                        "in the transmural coordinate t (doc/geometry.md).");
+      prm.declare_entry(
+        "Source",
+        "expression",
+        Patterns::Selection("expression|file|ellipsoid helix|prolate helix"),
+        "Where the fibres come from: the Direction expression; the File "
+        "name; the rule of Land et al. 2015 on the truncated ellipsoid of the "
+        "Mesh subsection, helix angle alpha = alpha_endo + (alpha_epi - "
+        "alpha_endo) t in the transmural coordinate t; or the rule of the "
+        "2025 cardiac elastodynamics benchmark on any mesh with its long "
+        "axis along x, alpha linear in the transmural coordinate d of a "
+        "Laplace problem between the Endocardium and Epicardium boundary "
+        "ids, in the prolate coordinates of ellipsoids with the Prolate "
+        "radii (doc/geometry.md).");
       prm.declare_entry("Helix angle endocardium",
                         "90",
                         Patterns::Double(-180, 180),
-                        "alpha at t = 0 for Source = ellipsoid helix "
-                        "[degrees].");
+                        "alpha at the endocardium (t = 0, d = 0) for Source "
+                        "= ellipsoid helix or prolate helix (the 2025 "
+                        "benchmark: -60) [degrees].");
       prm.declare_entry("Helix angle epicardium",
                         "-90",
                         Patterns::Double(-180, 180),
-                        "alpha at t = 1 for Source = ellipsoid helix "
-                        "[degrees].");
+                        "alpha at the epicardium (t = 1, d = 1) for Source "
+                        "= ellipsoid helix or prolate helix (the 2025 "
+                        "benchmark: 60) [degrees].");
+      prm.declare_entry("Endocardium boundary ids",
+                        "1",
+                        Patterns::List(Patterns::Integer(0, 254), 1),
+                        "For Source or Sheet source = prolate helix: the "
+                        "transmural coordinate d is 0 on these boundaries.");
+      prm.declare_entry("Epicardium boundary ids",
+                        "2",
+                        Patterns::List(Patterns::Integer(0, 254), 1),
+                        "For Source or Sheet source = prolate helix: d is 1 "
+                        "on these boundaries (no flux through the others, "
+                        "the base).");
+      prm.declare_entry("Prolate endocardial radii",
+                        "25, 90",
+                        Patterns::List(Patterns::Double(0), 2, 2),
+                        "Short (y, z) and long (x) radius r_s, r_l of the "
+                        "prolate coordinates at d = 0, for prolate helix (in "
+                        "the mesh's length unit: 0.025, 0.09 for a mesh in "
+                        "m) [length unit].");
+      prm.declare_entry("Prolate epicardial radii",
+                        "35, 97",
+                        Patterns::List(Patterns::Double(0), 2, 2),
+                        "r_s, r_l at d = 1, for prolate helix; linear in d "
+                        "in between [length unit].");
       prm.declare_entry("Direction",
                         "1; 0; 0",
                         Patterns::Anything(),
@@ -66,13 +97,16 @@ namespace sarcomere
       prm.declare_entry(
         "Sheet source",
         "automatic",
-        Patterns::Selection("automatic|ellipsoid transmural|file"),
+        Patterns::Selection(
+          "automatic|ellipsoid transmural|prolate helix|file"),
         "Where the sheet direction s0 of the material frame (f0, s0, n0 = f0 "
         "x s0) comes from: automatic, the coordinate axis least aligned with "
         "f0 (an arbitrary choice, for passive laws that do not use the "
         "sheet); ellipsoid transmural, the unit normal of the ellipsoid t = "
         "const of the Mesh subsection through the point (doc/geometry.md); "
-        "file, the Sheet file name. Made orthogonal to f0.");
+        "prolate helix, f0 x n0 with the transmural sheet normal n0 of the "
+        "prolate helix rule (the 2025 benchmark's sheet with Source = "
+        "prolate helix); file, the Sheet file name. Made orthogonal to f0.");
       prm.declare_entry("Sheet file name",
                         "",
                         Patterns::Anything(),
@@ -116,7 +150,48 @@ namespace sarcomere
                            "Fibres/Sheet source = file."));
     if (!sheet_file.empty())
       sheet_file = resolve_path(scene_directory, sheet_file);
+    const auto ids = [&](const std::string &entry) {
+      std::set<types::boundary_id> result;
+      for (const int id : Utilities::string_to_int(
+             Utilities::split_string_list(prm.get(entry))))
+        result.insert(id);
+      return result;
+    };
+    endocardium_ids  = ids("Endocardium boundary ids");
+    epicardium_ids   = ids("Epicardium boundary ids");
+    const auto radii = [&](const std::string &entry) {
+      const auto r = Utilities::string_to_double(
+        Utilities::split_string_list(prm.get(entry)));
+      AssertThrow(r[0] > 0 && r[1] > 0,
+                  ExcMessage("Fibres/" + entry + " must be positive."));
+      return r;
+    };
+    const auto endo    = radii("Prolate endocardial radii");
+    const auto epi     = radii("Prolate epicardial radii");
+    prolate.endo_short = endo[0];
+    prolate.endo_long  = endo[1];
+    prolate.epi_short  = epi[0];
+    prolate.epi_long   = epi[1];
+    prolate.helix_endo = helix_endo;
+    prolate.helix_epi  = helix_epi;
     prm.leave_subsection();
+  }
+
+  bool
+  FibreParameters::uses_transmural_coordinate() const
+  {
+    return source == "prolate helix" || sheet_source == "prolate helix";
+  }
+
+  std::vector<double>
+  FibreParameters::transmural_coordinate(
+    const Triangulation<3> &triangulation) const
+  {
+    if (!uses_transmural_coordinate())
+      return {};
+    return sarcomere::transmural_coordinate(triangulation,
+                                            endocardium_ids,
+                                            epicardium_ids);
   }
 
   namespace
@@ -256,6 +331,21 @@ namespace sarcomere
       return g / g.norm();
     }
 
+    // d at the quadrature point q of `cell`, interpolated from its vertex
+    // values `transmural` with the linear element of `linear_values`.
+    double
+    transmural_at(const typename Triangulation<3>::active_cell_iterator &cell,
+                  const FEValues<3>         &linear_values,
+                  const unsigned int         q,
+                  const std::vector<double> &transmural)
+    {
+      double d = 0;
+      for (const unsigned int v : cell->vertex_indices())
+        d +=
+          linear_values.shape_value(v, q) * transmural[cell->vertex_index(v)];
+      return d;
+    }
+
     std::string
     point_text(const Point<3> &x)
     {
@@ -273,6 +363,11 @@ namespace sarcomere
   {
     if (parameters.source == "ellipsoid helix")
       return;
+    if (parameters.source == "prolate helix")
+      {
+        transmural = parameters.transmural_coordinate(triangulation);
+        return;
+      }
     if (parameters.source == "expression")
       {
         expression = make_function_parser<3>(parameters.direction,
@@ -312,6 +407,11 @@ namespace sarcomere
                                     ellipsoid,
                                     parameters.helix_endo,
                                     parameters.helix_epi);
+        else if (parameters.source == "prolate helix")
+          f = parameters.prolate
+                .frame(linear_values.quadrature_point(q),
+                       transmural_at(cell, linear_values, q, transmural))
+                .fibre;
         else if (expression)
           for (unsigned int d = 0; d < 3; ++d)
             f[d] = expression->value(linear_values.quadrature_point(q), d);
@@ -338,6 +438,8 @@ namespace sarcomere
     : parameters(parameters)
     , ellipsoid(ellipsoid)
   {
+    if (parameters.sheet_source == "prolate helix")
+      transmural = parameters.transmural_coordinate(triangulation);
     if (parameters.sheet_source == "file")
       std::tie(per_cell, data) = read_vectors(parameters.sheet_file,
                                               parameters.per_cell,
@@ -395,7 +497,13 @@ namespace sarcomere
                          std::string());
         };
         Tensor<1, 3> s;
-        if (!from_file)
+        if (parameters.sheet_source == "prolate helix")
+          s = cross_product_3d(
+            fibres[q],
+            parameters.prolate
+              .frame(x, transmural_at(cell, linear_values, q, transmural))
+              .sheet_normal);
+        else if (!from_file)
           s = ellipsoid.transmural_direction(x);
         else if (per_cell)
           s = data[cell->active_cell_index()];

@@ -101,6 +101,8 @@ namespace sarcomere
       depolarization_times(triangulation, scene.activation);
     const std::vector<double> APD =
       action_potential_durations(triangulation, scene.activation);
+    const std::vector<double> transmural =
+      scene.fibres.transmural_coordinate(triangulation);
 
     // Cells: the active cells, then the boundary faces.
     std::vector<std::vector<unsigned int>> cells;
@@ -159,6 +161,8 @@ namespace sarcomere
         write_array(out, "Float64", "sheets", 3, sheets);
         write_array(out, "Float64", "depolarization_time", 1, Td);
         write_array(out, "Float64", "action_potential_duration", 1, APD);
+        if (!transmural.empty())
+          write_array(out, "Float64", "transmural_coordinate", 1, transmural);
         out << "      </PointData>\n      <CellData>\n";
         write_array(out, "Int32", "material_id", 1, material_ids);
         write_array(out, "Int32", "boundary_id", 1, boundary_ids);

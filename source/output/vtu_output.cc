@@ -2,6 +2,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <sarcomere/fibres/fibres.h>
 #include <sarcomere/materials/stress_response.h>
 #include <sarcomere/output/vtu_output.h>
 #include <sarcomere/utilities/output_file.h>
@@ -81,6 +82,22 @@ namespace sarcomere
       fields.push_back({law.state_names()[s], 1});
     for (const CellField &field : fields)
       n_values += field.n_components;
+
+    const FibreParameters &fibres = access.scene().fibres;
+    if (fibres.uses_transmural_coordinate())
+      {
+        const Discretisation     &d = access.discretisation();
+        const std::vector<double> at_vertices =
+          fibres.transmural_coordinate(d.triangulation);
+        linear_dof_handler.reinit(d.triangulation);
+        linear_dof_handler.distribute_dofs(*d.linear_fe);
+        transmural.reinit(linear_dof_handler.n_dofs());
+        for (const auto &cell : linear_dof_handler.active_cell_iterators())
+          if (!cell->is_artificial())
+            for (const unsigned int v : cell->vertex_indices())
+              transmural[cell->vertex_dof_index(v, 0)] =
+                at_vertices[cell->vertex_index(v)];
+      }
   }
 
   // Volume averages over each cell: int f dV / int dV.
@@ -163,6 +180,10 @@ namespace sarcomere
                              access.solution(),
                              solution_names,
                              interpretation);
+    if (transmural.size() > 0)
+      data_out.add_data_vector(linear_dof_handler,
+                               transmural,
+                               "transmural_coordinate");
 
     // Curved cells need the mapping in every cell, not only at the boundary
     // (deal.II's default), or shared faces of the written mesh do not match.

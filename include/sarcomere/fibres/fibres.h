@@ -1,9 +1,10 @@
 // Fibre direction f0 in the reference configuration: an expression of x,
 // per-vertex or per-cell vectors from a file (text, .vtu or .xdmf:
-// doc/inputs.md), or the ellipsoid helix rule;
-// normalised on input. The sheet direction s0 of the material frame: the
-// coordinate axis least aligned with f0, the transmural direction of the
-// ellipsoid, or vectors from a file; orthogonalised against f0.
+// doc/inputs.md), the ellipsoid helix rule, or the prolate helix rule on the
+// transmural coordinate of a Laplace problem; normalised on input. The
+// sheet direction s0 of the material frame: the coordinate axis least
+// aligned with f0, the transmural direction of the ellipsoid, f0 x n0 of the
+// prolate helix rule, or vectors from a file; orthogonalised against f0.
 #ifndef sarcomere_fibres_fibres_h
 #define sarcomere_fibres_fibres_h
 
@@ -14,9 +15,11 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/tria.h>
 
+#include <sarcomere/fibres/prolate_helix.h>
 #include <sarcomere/mesh/truncated_ellipsoid.h>
 
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,16 +29,32 @@ namespace sarcomere
 
   struct FibreParameters
   {
-    std::string source;    // expression | file | ellipsoid helix
+    std::string source; // expression | file | ellipsoid helix | prolate helix
     std::string direction; // three expressions of x, y, z separated by ';'
     std::string file;      // vectors from this file, absolute
     std::string array;     // the array of a .vtu/.xdmf file
     bool   per_cell;   // text files hold one vector per cell, else per vertex
     double helix_endo; // helix angle at the endocardium [degrees]
     double helix_epi;  // helix angle at the epicardium [degrees]
-    std::string sheet_source; // automatic | ellipsoid transmural | file
-    std::string sheet_file;   // sheet vectors from this file, absolute
-    std::string sheet_array;  // the array of a .vtu/.xdmf sheet file
+    // automatic | ellipsoid transmural | prolate helix | file
+    std::string sheet_source;
+    std::string sheet_file;  // sheet vectors from this file, absolute
+    std::string sheet_array; // the array of a .vtu/.xdmf sheet file
+    // Prolate helix: the rule (its helix angles those above) and the
+    // boundaries where the transmural coordinate is 0 and 1.
+    ProlateHelix                 prolate;
+    std::set<types::boundary_id> endocardium_ids;
+    std::set<types::boundary_id> epicardium_ids;
+
+    // Whether the fibres or the sheets need the transmural coordinate d of
+    // the prolate helix rule.
+    bool
+    uses_transmural_coordinate() const;
+
+    // d at the vertices of `triangulation` (transmural_coordinate() with
+    // the ids above), or nothing if it is not used.
+    std::vector<double>
+    transmural_coordinate(const Triangulation<3> &triangulation) const;
 
     static void
     declare_parameters(ParameterHandler &prm);
@@ -70,12 +89,15 @@ namespace sarcomere
     std::unique_ptr<FunctionParser<3>> expression;
     bool                               per_cell = false; // data per cell
     std::vector<Tensor<1, 3>>          data; // per vertex or per cell
+    std::vector<double> transmural;          // d per vertex (prolate helix)
   };
 
   // The sheet s0 of the frame (f0, s0, n0 = f0 x s0), after Fibres/Sheet
   // source: `automatic`, the coordinate axis least aligned with f0;
   // `ellipsoid transmural`, TruncatedEllipsoid::transmural_direction(x) of
-  // `ellipsoid`; `file`, per-vertex vectors interpolated like the fibres or
+  // `ellipsoid`; `prolate helix`, f0 x n0 with the sheet normal n0 of the
+  // prolate helix rule (its s0 if f0 is the rule's); `file`, per-vertex
+  // vectors interpolated like the fibres or
   // per-cell vectors of the Sheet file name (in the layout of File data).
   // Each is made orthogonal to f0 by Gram-Schmidt and normalised. A file of
   // the wrong length, and a zero vector of a per-cell file, are errors
@@ -104,6 +126,7 @@ namespace sarcomere
     const TruncatedEllipsoid  ellipsoid;
     bool                      per_cell = false; // data per cell
     std::vector<Tensor<1, 3>> data;             // per vertex or per cell
+    std::vector<double>       transmural;       // d per vertex (prolate helix)
   };
 } // namespace sarcomere
 

@@ -4,8 +4,13 @@
 // cell, shared by the sub-cells a cell is written as): the averages over
 // the cell of the quadrature-point fields. With Output/Deformed
 // configuration, the points are moved by the displacement (doc/output.md).
+// With the prolate helix fibres or sheets, the transmural coordinate d is
+// point data too.
 #ifndef sarcomere_output_vtu_output_h
 #define sarcomere_output_vtu_output_h
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/vector.h>
 
 #include <sarcomere/postprocessing/solver_access.h>
 
@@ -45,7 +50,11 @@ namespace sarcomere
       unsigned int n_components;
     };
 
-    const SolverAccess                         &access;
+    const SolverAccess &access;
+    // The transmural coordinate of the prolate helix rule (Fibres), as a
+    // linear (Q1 or P1) field on the mesh; none without that rule.
+    DoFHandler<3>                               linear_dof_handler;
+    Vector<double>                              transmural;
     std::vector<CellField>                      fields;
     unsigned int                                n_values = 0; // per cell
     std::vector<std::pair<double, std::string>> pvd_records;

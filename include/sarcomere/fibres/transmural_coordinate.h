@@ -1,0 +1,37 @@
+// The transmural coordinate d of a ventricular wall on any mesh: the
+// solution of Laplace's equation with d = 0 on the endocardium and d = 1 on
+// the epicardium (doc/geometry.md, section 8).
+#ifndef sarcomere_fibres_transmural_coordinate_h
+#define sarcomere_fibres_transmural_coordinate_h
+
+#include <deal.II/base/types.h>
+#include <deal.II/grid/tria.h>
+
+#include <set>
+#include <vector>
+
+namespace sarcomere
+{
+  using namespace dealii;
+
+  // d at the vertices of `triangulation` (Triangulation::n_vertices()
+  // values, 0 at unused vertices): Delta d = 0 in the wall, d = 0 on the
+  // faces with the boundary ids `endocardium`, d = 1 on those of
+  // `epicardium`, no flux through the other boundaries (the base), solved
+  // with linear elements (Q1 or P1) on the cells with their vertices as
+  // corners, by CG with algebraic multigrid to a residual of 1e-12 of the
+  // right-hand side. It is solved on a serial copy of the mesh, so it
+  // needs every cell (a serial or a parallel::shared triangulation, whose
+  // ranks all give the same d) and costs every rank the same. d is clipped
+  // to [0, 1] (by round-off, or where the mesh breaks the discrete maximum
+  // principle), so it is exactly 0 and 1 on the two surfaces. Errors, which
+  // name the entries Fibres/Endocardium boundary ids and Fibres/Epicardium
+  // boundary ids: an id the mesh does not have, and a vertex on both
+  // surfaces.
+  std::vector<double>
+  transmural_coordinate(const Triangulation<3>             &triangulation,
+                        const std::set<types::boundary_id> &endocardium,
+                        const std::set<types::boundary_id> &epicardium);
+} // namespace sarcomere
+
+#endif
