@@ -86,8 +86,8 @@ namespace sarcomere
                 ExcMessage("Materials/Passive law = " + materials.law_name +
                            " uses the sheet direction s0, and Fibres/Sheet "
                            "source = automatic gives an arbitrary one: set "
-                           "Fibres/Sheet source = ellipsoid transmural or "
-                           "file."));
+                           "Fibres/Sheet source = ellipsoid transmural, "
+                           "prolate helix or file."));
     AssertThrow(materials.incompressibility != Incompressibility::exact ||
                   finite_element.degree >= 2,
                 ExcMessage("Materials/Incompressibility = exact needs Finite "

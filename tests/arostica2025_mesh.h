@@ -16,9 +16,9 @@ namespace
   // The mesh of the Mesh entries `entries` (Type = file), relative file
   // names resolved against `directory`.
   inline void
-  read_mesh_file(const std::string          &entries,
-                 const std::string          &directory,
-                 dealii::Triangulation<3>   &triangulation)
+  read_mesh_file(const std::string        &entries,
+                 const std::string        &directory,
+                 dealii::Triangulation<3> &triangulation)
   {
     dealii::ParameterHandler prm;
     sarcomere::MeshParameters::declare_parameters(prm);

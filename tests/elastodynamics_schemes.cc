@@ -78,8 +78,7 @@ end
     const double E_0     = stored[0] + kinetic[0];
     double       largest = 0;
     for (unsigned int i = 0; i < stored.size(); ++i)
-      largest =
-        std::max(largest, std::abs(stored[i] + kinetic[i] - E_0) / E_0);
+      largest = std::max(largest, std::abs(stored[i] + kinetic[i] - E_0) / E_0);
     return {largest, (stored.back() + kinetic.back()) / E_0};
   }
 
@@ -117,8 +116,9 @@ end
           deallog << c.name << ": |E - E_0| / E_0 < 1e-6: "
                   << (largest < 1e-6 ? "yes" : "NO") << std::endl;
         else
-          deallog << c.name << ": E_end / E_0 < 0.999: "
-                  << (ratio < 0.999 ? "yes" : "NO") << std::endl;
+          deallog << c.name
+                  << ": E_end / E_0 < 0.999: " << (ratio < 0.999 ? "yes" : "NO")
+                  << std::endl;
       }
   }
 

@@ -3,13 +3,13 @@
 // (doc/geometry.md, section 8). Section `spheres`: between the spheres
 // r = 1 and r = 2, d = 2 (1 - 1/r) solves Laplace's equation exactly; the
 // largest error at the vertices under refinement (second order), Q1
-// hexahedra and P1 tetrahedra. Section `benchmark_mesh`: on the tetrahedral mesh of the 2025
-// benchmark, d is 0 and 1 on the two surfaces and in [0, 1]; the fibres and
-// sheets of Fibres/Source = Sheet source = prolate helix at the quadrature
-// points are unit and orthogonal to each other and to the sheet normal n0;
-// at the vertices of the endocardium and the epicardium the helix angle is
-// -60 and +60 degrees; at some vertices the frame is that of the formula
-// written out with angles. Section `bad_input`: the errors.
+// hexahedra and P1 tetrahedra. Section `benchmark_mesh`: on the tetrahedral
+// mesh of the 2025 benchmark, d is 0 and 1 on the two surfaces and in [0, 1];
+// the fibres and sheets of Fibres/Source = Sheet source = prolate helix at the
+// quadrature points are unit and orthogonal to each other and to the sheet
+// normal n0; at the vertices of the endocardium and the epicardium the helix
+// angle is -60 and +60 degrees; at some vertices the frame is that of the
+// formula written out with angles. Section `bad_input`: the errors.
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_simplex_p.h>
@@ -35,12 +35,14 @@ namespace
   double
   shell_error(const Triangulation<3> &tria)
   {
-    const std::vector<double> d = transmural_coordinate(tria, {0}, {1});
+    const std::vector<double> d     = transmural_coordinate(tria, {0}, {1});
     double                    error = 0;
     for (unsigned int v = 0; v < tria.n_vertices(); ++v)
       if (tria.get_used_vertices()[v])
-        error = std::max(error,
-                         std::abs(d[v] - 2. * (1. - 1. / tria.get_vertices()[v].norm())));
+        error =
+          std::max(error,
+                   std::abs(d[v] -
+                            2. * (1. - 1. / tria.get_vertices()[v].norm())));
     return error;
   }
 
@@ -99,15 +101,14 @@ namespace
     Formula(const Point<3> &x, const double d)
     {
       const double rs = 0.025 + 0.010 * d, rl = 0.090 + 0.007 * d;
-      const double u  = std::atan2(std::sqrt(x[1] * x[1] + x[2] * x[2]) / rs,
-                                  x[0] / rl);
-      const double v  = u < 1e-7 ? 0. : numbers::PI - std::atan2(x[2], -x[1]);
-      e_u             = Tensor<1, 3>({-rl * std::sin(u),
-                                      rs * std::cos(u) * std::cos(v),
-                                      rs * std::cos(u) * std::sin(v)});
-      e_v             = Tensor<1, 3>({0.,
-                                      -rs * std::sin(u) * std::sin(v),
-                                      rs * std::sin(u) * std::cos(v)});
+      const double u =
+        std::atan2(std::sqrt(x[1] * x[1] + x[2] * x[2]) / rs, x[0] / rl);
+      const double v = u < 1e-7 ? 0. : numbers::PI - std::atan2(x[2], -x[1]);
+      e_u            = Tensor<1, 3>({-rl * std::sin(u),
+                                     rs * std::cos(u) * std::cos(v),
+                                     rs * std::cos(u) * std::sin(v)});
+      e_v            = Tensor<1, 3>(
+        {0., -rs * std::sin(u) * std::sin(v), rs * std::sin(u) * std::cos(v)});
       e_u /= e_u.norm();
       e_v /= e_v.norm();
       const double alpha = (-60. + 120. * d) * numbers::PI / 180.;
@@ -160,20 +161,21 @@ namespace
           ++n_inside;
       }
     deallog << "benchmark_mesh: d = 0 on the endocardium: "
-            << (endo == 0 ? "yes" : "NO") << ", d = 1 on the epicardium: "
-            << (epi == 0 ? "yes" : "NO") << ", d in [" << low << ", " << high
-            << "], strictly inside at " << n_inside << " of the other "
+            << (endo == 0 ? "yes" : "NO")
+            << ", d = 1 on the epicardium: " << (epi == 0 ? "yes" : "NO")
+            << ", d in [" << low << ", " << high << "], strictly inside at "
+            << n_inside << " of the other "
             << std::count(surface.begin(), surface.end(), 0) << " vertices"
             << std::endl;
 
     // The frame at the quadrature points and at the vertices.
-    const MappingFE<3>    mapping(FE_SimplexP<3>(1));
-    const FE_SimplexP<3>  fe(1);
-    FEValues<3>           at_points(mapping,
+    const MappingFE<3>        mapping(FE_SimplexP<3>(1));
+    const FE_SimplexP<3>      fe(1);
+    FEValues<3>               at_points(mapping,
                           fe,
                           QGaussSimplex<3>(3),
                           update_values | update_quadrature_points);
-    FEValues<3>           at_vertices(mapping,
+    FEValues<3>               at_vertices(mapping,
                             fe,
                             Quadrature<3>(fe.get_unit_support_points()),
                             update_values | update_quadrature_points);
@@ -193,11 +195,10 @@ namespace
             const Tensor<1, 3> n0 =
               parameters.prolate.frame(at_points.quadrature_point(q), dq)
                 .sheet_normal;
-            unit = std::max({unit,
-                             std::abs(f[q].norm() - 1.),
-                             std::abs(s[q].norm() - 1.)});
-            orthogonal =
-              std::max({orthogonal, std::abs(f[q] * s[q]), std::abs(f[q] * n0)});
+            unit = std::max(
+              {unit, std::abs(f[q].norm() - 1.), std::abs(s[q].norm() - 1.)});
+            orthogonal = std::max(
+              {orthogonal, std::abs(f[q] * s[q]), std::abs(f[q] * n0)});
             normal = std::max(normal, std::abs(s[q] * n0));
             ++n_points;
           }
@@ -210,13 +211,13 @@ namespace
             if (std::hypot(x[1], x[2]) < 1e-9)
               continue; // the apex, where the formula has no e_v
             const Formula formula(x, d[cell->vertex_index(v)]);
-            const int     on  = surface[cell->vertex_index(v)];
+            const int     on = surface[cell->vertex_index(v)];
             const double  angle =
               std::atan2(f[v] * formula.e_u, f[v] * formula.e_v) * 180. /
               numbers::PI;
             if (on == 1 || on == 2)
-              helix[on] = std::max(helix[on],
-                                   std::abs(angle - (on == 1 ? -60. : 60.)));
+              helix[on] =
+                std::max(helix[on], std::abs(angle - (on == 1 ? -60. : 60.)));
             // Every 97th vertex (of the cells in order).
             if (cell->vertex_index(v) % 97 == 0)
               {

@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -116,8 +117,8 @@ namespace sarcomere
                 at = s;
               }
         }
-    AffineConstraints<double>                          constraints;
-    const Functions::ConstantFunction<3>               zero(0.), one(1.);
+    AffineConstraints<double>                         constraints;
+    const Functions::ConstantFunction<3>              zero(0.), one(1.);
     std::map<types::boundary_id, const Function<3> *> values;
     for (const auto id : endocardium)
       values[id] = &zero;

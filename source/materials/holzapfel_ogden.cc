@@ -1,13 +1,16 @@
 // Orthotropic Holzapfel-Ogden law (eq. 2.5; Holzapfel & Ogden 2009, Phil.
 // Trans. R. Soc. A 367:3445):
-//   W = a/(2b) (exp(b (I1bar - 3)) - 1)
+//   W = a/(2b) (exp(b (I1bar - 3)) - 1)   (or of the full I1 = tr C)
 //     + sum_{i = f, s} a_i/(2 b_i) (exp(b_i <I4i - 1>^2) - 1)
 //     + a_fs/(2 b_fs) (exp(b_fs I8fs^2) - 1),
 // with I1bar = J^-2/3 tr C (isochoric, so that the reference state is stress
-// free with the volumetric penalty too), I4f = f0.C f0, I4s = s0.C s0 and
-// I8fs = f0.C s0 (full invariants), and <x> = max(x, 0): the fibres and
-// sheets bear load only in tension. Their terms and first derivatives
-// vanish at I4 = 1, so W is C1 there; the second derivative jumps by a_i.
+// free with the volumetric penalty too; `I1 = full` takes tr C, as the 2025
+// elastodynamics benchmark does, whose reference state then carries the
+// stress S = a I, balanced by the penalty within J - 1 = O(a / kappa)), I4f =
+// f0.C f0, I4s = s0.C s0 and I8fs = f0.C s0 (full invariants), and <x> = max(x,
+// 0): the fibres and sheets bear load only in tension. Their terms and first
+// derivatives vanish at I4 = 1, so W is C1 there; the second derivative jumps
+// by a_i.
 #include <deal.II/base/exceptions.h>
 
 #include <sarcomere/base/step_failure.h>
@@ -87,19 +90,28 @@ namespace sarcomere
                           "11.436",
                           Patterns::Double(0., max),
                           "b_fs > 0, fibre-sheet exponent [-].");
+        prm.declare_entry("I1",
+                          "isochoric",
+                          Patterns::Selection("isochoric|full"),
+                          "The first invariant of the isotropic term: "
+                          "isochoric, J^-2/3 tr C (the reference state is "
+                          "stress free); full, tr C (the 2025 elastodynamics "
+                          "benchmark and its reference codes; the reference "
+                          "state then carries S = a I).");
       }
 
       void
       parse_parameters(ParameterHandler &prm) override
       {
-        a   = prm.get_double("a");
-        b   = prm.get_double("b");
-        af  = prm.get_double("af");
-        bf  = prm.get_double("bf");
-        as  = prm.get_double("as");
-        bs  = prm.get_double("bs");
-        afs = prm.get_double("afs");
-        bfs = prm.get_double("bfs");
+        a         = prm.get_double("a");
+        b         = prm.get_double("b");
+        af        = prm.get_double("af");
+        bf        = prm.get_double("bf");
+        as        = prm.get_double("as");
+        bs        = prm.get_double("bs");
+        afs       = prm.get_double("afs");
+        bfs       = prm.get_double("bfs");
+        isochoric = prm.get("I1") == "isochoric";
         AssertThrow(a > 0, ExcMessage("a must be > 0."));
         for (const auto &[name, exponent] :
              {std::pair<const char *, double>{"b", b},
@@ -128,7 +140,9 @@ namespace sarcomere
                     const MaterialFrame        &frame) const
       {
         const Tensor<2, 3, Number> C = transpose(F) * F;
-        const Number I1_bar = std::pow(determinant(F), -2.0 / 3.0) * trace(C);
+        const Number               I1_bar =
+          isochoric ? Number(std::pow(determinant(F), -2.0 / 3.0) * trace(C)) :
+                                    Number(trace(C));
         const Tensor<1, 3, Number> C_fibre = C * frame.fibre;
 
         Number W =
@@ -171,6 +185,7 @@ namespace sarcomere
       // al. 2002, in Pa.
       double a = 59, b = 8.023, af = 18472, bf = 16.026, as = 2481, bs = 11.12,
              afs = 216, bfs = 11.436;
+      bool isochoric = true;
     };
   } // namespace
 } // namespace sarcomere
@@ -182,5 +197,5 @@ SARCOMERE_REGISTER_PASSIVE_LAW(sarcomere::HolzapfelOgden,
                                "fibre and sheet stretches I4f, I4s (in "
                                "tension only) and of the fibre-sheet shear "
                                "I8fs; with as or afs > 0 it needs "
-                               "Fibres/Sheet source = ellipsoid transmural "
-                               "or file.")
+                               "Fibres/Sheet source = ellipsoid transmural, "
+                               "prolate helix or file.")

@@ -76,6 +76,14 @@ namespace sarcomere
                         "Labelled reference points whose deformed position "
                         "becomes the statistics.csv columns label:x, label:y, "
                         "label:z, e.g. 'tip: 10, 0.5, 1' [length unit].");
+      prm.declare_entry("Point quantity",
+                        "position",
+                        Patterns::Selection("position|displacement"),
+                        "What the columns of Points hold: position, the "
+                        "deformed position x = X + u (columns label:x, "
+                        "label:y, label:z); displacement, u (columns "
+                        "label:ux, label:uy, label:uz, as the 2025 "
+                        "elastodynamics benchmark reports them).");
     }
     prm.leave_subsection();
   }
@@ -96,6 +104,7 @@ namespace sarcomere
                 ExcMessage("Output/Directory must not be empty."));
 
     prm.enter_subsection("Postprocessing");
+    point_displacement = prm.get("Point quantity") == "displacement";
     points.clear();
     for (const std::string &item :
          Utilities::split_string_list(prm.get("Points"), ';'))

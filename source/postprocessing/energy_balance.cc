@@ -20,6 +20,8 @@ namespace sarcomere
     , viscous(access.scene().materials.viscosity > 0)
     , dynamic(access.scene().time_integration.dynamic())
   {
+    if (!access.scene().boundary_conditions.pressure_ids.empty())
+      pressure = access.scene().boundary_conditions.make_pressure();
     restart();
   }
 
@@ -70,14 +72,16 @@ namespace sarcomere
     FEFaceValues<3>                  fe_face_values(*d.mapping,
                                    *d.fe,
                                    d.face_quadrature,
-                                   update_values | update_normal_vectors |
-                                     update_JxW_values);
+                                   update_values | update_gradients |
+                                     update_quadrature_points |
+                                     update_normal_vectors | update_JxW_values);
     const FEValuesExtractors::Vector displacement(0);
     std::vector<Tensor<2, 3>>        grad_u(d.quadrature.size()),
       grad_v(d.quadrature.size());
     std::vector<Tensor<1, 3>> v(d.quadrature.size());
     std::vector<Tensor<1, 3>> u_face(d.face_quadrature.size()),
       u_face_old(d.face_quadrature.size());
+    std::vector<Tensor<2, 3>> grad_u_face(d.face_quadrature.size());
 
     if (!accumulate)
       {
@@ -85,8 +89,9 @@ namespace sarcomere
         previous_stress.clear();
         previous_green.clear();
         previous_viscous.clear();
+        previous_traction.clear();
       }
-    std::size_t index  = 0;
+    std::size_t index = 0, face_index = 0;
     double     &stored = sums.stored;
     for (const auto &cell : d.owned_cells())
       {
@@ -151,7 +156,39 @@ namespace sarcomere
           {
             if (!cell->face(f)->at_boundary())
               continue;
-            const auto id     = cell->face(f)->boundary_id();
+            const auto id = cell->face(f)->boundary_id();
+            if (bc.pressure_ids.count(id) != 0)
+              {
+                // -int p dV of the prescribed follower pressure: the
+                // trapezoidal rule of the traction p cof(F) N on the wall's
+                // displacement increment.
+                fe_face_values.reinit(cell, f);
+                fe_face_values[displacement].get_function_values(u, u_face);
+                fe_face_values[displacement].get_function_gradients(
+                  u, grad_u_face);
+                if (accumulate)
+                  fe_face_values[displacement].get_function_values(
+                    previous_solution, u_face_old);
+                for (unsigned int q = 0; q < u_face.size(); ++q, ++face_index)
+                  {
+                    const Tensor<2, 3> F =
+                      unit_symmetric_tensor<3>() + grad_u_face[q];
+                    const Tensor<1, 3> traction =
+                      pressure->value(fe_face_values.quadrature_point(q),
+                                      access.time()) *
+                      determinant(F) * transpose(invert(F)) *
+                      fe_face_values.normal_vector(q);
+                    if (accumulate)
+                      {
+                        sums.pressure +=
+                          0.5 * (traction + previous_traction[face_index]) *
+                          (u_face[q] - u_face_old[q]) * fe_face_values.JxW(q);
+                        previous_traction[face_index] = traction;
+                      }
+                    else
+                      previous_traction.push_back(traction);
+                  }
+              }
             const bool normal = bc.robin_normal_ids.count(id) != 0;
             if (!normal && bc.robin_ids.count(id) == 0)
               continue;
@@ -194,15 +231,20 @@ namespace sarcomere
     const bool                step   = access.time() > previous_time;
     const MPI_Comm            comm   = access.discretisation().mpi_communicator;
     const Sums                local  = evaluate(step);
-    const std::vector<double> values = {
-      local.stored, local.kinetic, local.work, local.dissipated, local.viscous};
-    std::vector<double> sums(values.size());
+    const std::vector<double> values = {local.stored,
+                                        local.kinetic,
+                                        local.work,
+                                        local.dissipated,
+                                        local.viscous,
+                                        local.pressure};
+    std::vector<double>       sums(values.size());
     Utilities::MPI::sum(make_array_view(values), comm, make_array_view(sums));
     if (step)
       {
         active_work += sums[2];
         dissipation += sums[3];
         viscous_dissipation += sums[4];
+        pressure_work += sums[5];
         const auto &p = access.cavity_pressures();
         const auto &V = access.cavity_volumes();
         for (unsigned int k = 0; k < p.size(); ++k)

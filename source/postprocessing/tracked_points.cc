@@ -61,14 +61,16 @@ namespace sarcomere
   TrackedPoints::columns() const
   {
     std::vector<StatisticsColumn> names;
+    const bool displacement = access.scene().output.point_displacement;
     for (const auto &[label, x] : access.scene().output.points)
       for (const char *c : {"x", "y", "z"})
-        names.push_back({label + ':' + c,
+        names.push_back({label + ':' + (displacement ? "u" : "") + c,
                          Quantity::length,
                          std::string(c) +
-                           " of the deformed position of the "
-                           "point '" +
-                           label + "' of Postprocessing/Points"});
+                           (displacement ? " of the displacement" :
+                                           " of the deformed position") +
+                           " of the point '" + label +
+                           "' of Postprocessing/Points"});
     return names;
   }
 
@@ -106,9 +108,12 @@ namespace sarcomere
   TrackedPoints::values() const
   {
     std::vector<double> result;
-    for (const Point<3> &x : positions())
+    const auto         &points       = access.scene().output.points;
+    const bool          displacement = access.scene().output.point_displacement;
+    const std::vector<Point<3>> x    = positions();
+    for (unsigned int i = 0; i < x.size(); ++i)
       for (unsigned int d = 0; d < 3; ++d)
-        result.push_back(x[d]);
+        result.push_back(x[i][d] - (displacement ? points[i].second[d] : 0.));
     return result;
   }
 } // namespace sarcomere

@@ -24,6 +24,7 @@ namespace sarcomere
     bool         print_timing;
     unsigned int checkpoint_interval; // steps between checkpoints, 0: none
     std::vector<std::pair<std::string, Point<3>>> points; // labelled points
+    bool point_displacement; // their columns hold u, not X + u
 
     static void
     declare_parameters(ParameterHandler &prm);

@@ -9,7 +9,9 @@
 //   W_active   = -sum int (s_n + s_n+1)/2 (e1D_n+1 - e1D_n) dV   (work the
 //                sarcomeres deliver: tension times shortening),
 //   W_pressure = -sum_k sum (p_n + p_n+1)/2 (V_n+1 - V_n)  (stroke work of
-//                every coupled cavity k),
+//                every coupled cavity k)
+//              + sum int (t_n + t_n+1)/2 . (u_n+1 - u_n) dA  (the prescribed
+//                follower pressure, t = p cof(F) N on its boundary ids),
 //   D_dashpot  =  sum int c |(u_n+1 - u_n)[.N]|^2 / dt dA,
 //   D_viscous  =  sum int (S_v,n + S_v,n+1)/2 : (E_n+1 - E_n) dV,
 //   E_stored   =  int W(F) [+ U(J)] dV + int k/2 |u[.N]|^2 dA,
@@ -23,6 +25,9 @@
 
 #include <sarcomere/base/state.h>
 #include <sarcomere/postprocessing/solver_access.h>
+#include <sarcomere/utilities/space_time_function.h>
+
+#include <memory>
 
 namespace sarcomere
 {
@@ -44,8 +49,9 @@ namespace sarcomere
          "work delivered by the active fibre stress since t = 0"},
         {"pressure_work",
          Quantity::energy,
-         "work of the cavity pressure on the blood since t = 0 "
-         "(-int p dV: the stroke work)"},
+         "work of the cavity pressures and the prescribed follower "
+         "pressure on the blood since t = 0 (-int p dV: the stroke "
+         "work)"},
         {"dashpot_dissipation",
          Quantity::energy,
          "energy dissipated by the spring-dashpot supports since "
@@ -83,11 +89,13 @@ namespace sarcomere
   private:
     const bool viscous, dynamic;
     // The previous accepted state.
-    mutable double                    previous_time = 0;
-    mutable std::vector<double>       previous_pressures, previous_volumes;
-    mutable std::vector<double>       previous_strain, previous_stress;
-    mutable std::vector<Tensor<2, 3>> previous_green, previous_viscous;
-    mutable VectorType                previous_solution;
+    mutable double                     previous_time = 0;
+    mutable std::vector<double>        previous_pressures, previous_volumes;
+    mutable std::vector<double>        previous_strain, previous_stress;
+    mutable std::vector<Tensor<2, 3>>  previous_green, previous_viscous;
+    mutable std::vector<Tensor<1, 3>>  previous_traction; // p cof(F) N
+    std::unique_ptr<SpaceTimeFunction> pressure;          // Boundary conditions
+    mutable VectorType                 previous_solution;
     mutable double active_work = 0, pressure_work = 0, dissipation = 0,
                    viscous_dissipation = 0;
 
@@ -95,7 +103,8 @@ namespace sarcomere
     struct Sums
     {
       double stored = 0, kinetic = 0;
-      double work = 0, dissipated = 0, viscous = 0; // of the increment
+      double work = 0, dissipated = 0, viscous = 0,
+             pressure = 0; // of the increment
     };
 
     // Loops over the owned cells: the stored and kinetic energies, and with

@@ -1,4 +1,5 @@
-// Deformed positions of the labelled points of Postprocessing/Points.
+// Deformed positions (or displacements) of the labelled points of
+// Postprocessing/Points.
 #ifndef sarcomere_postprocessing_tracked_points_h
 #define sarcomere_postprocessing_tracked_points_h
 

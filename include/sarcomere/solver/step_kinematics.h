@@ -17,11 +17,11 @@ namespace sarcomere
 {
   struct StepKinematics
   {
-    double            velocity_coefficient = 0; // c_v = dv/du
+    double            velocity_coefficient = 0;       // c_v = dv/du
     const VectorType *velocity_offset      = nullptr; // v~; null: v = 0
-    double            inertia_coefficient  = 0; // c_a = da*/du
+    double            inertia_coefficient  = 0;       // c_a = da*/du
     const VectorType *inertia_offset       = nullptr; // a~; null: no inertia
-    double            history_weight       = 0; // w
+    double            history_weight       = 0;       // w
     const VectorType *history_force        = nullptr; // f_n (owned entries)
 
     bool
