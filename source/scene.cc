@@ -88,9 +88,16 @@ namespace sarcomere
                            "source = automatic gives an arbitrary one: set "
                            "Fibres/Sheet source = ellipsoid transmural, "
                            "prolate helix or file."));
-    AssertThrow(materials.incompressibility != Incompressibility::exact ||
+    AssertThrow((materials.incompressibility != Incompressibility::exact &&
+                 materials.incompressibility !=
+                   Incompressibility::mixed_penalty) ||
                   finite_element.degree >= 2,
-                ExcMessage("Materials/Incompressibility = exact needs Finite "
+                ExcMessage("Materials/Incompressibility = " +
+                           std::string(materials.incompressibility ==
+                                           Incompressibility::exact ?
+                                         "exact" :
+                                         "mixed penalty") +
+                           " needs Finite "
                            "element/Polynomial degree = 2 (Taylor-Hood Q2/Q1 "
                            "or P2/P1); degree 1 would lock or be unstable."));
   }

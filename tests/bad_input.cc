@@ -18,10 +18,14 @@ namespace
     "subsection Time\n  set Time step = 0.5\nend\n"
     "subsection Output\n  set Directory = results\n  set Print timing = false\nend\n";
 
+  // With `errors_only`, of the output only the lines with "error:", and
+  // without the last residual (the Newton history of a diverging run depends
+  // on round-off).
   void
   run_case(const std::string &name,
            const std::string &scene,
-           const std::string &extra = "")
+           const std::string &extra       = "",
+           const bool         errors_only = false)
   {
     write_file("case.prm", scene);
     std::string       output;
@@ -32,6 +36,17 @@ namespace
     output = std::regex_replace(output,
                                 std::regex("this machine has [0-9.e+]+ GB"),
                                 "this machine has N GB");
+    if (errors_only)
+      {
+        std::istringstream lines(output);
+        output.clear();
+        for (std::string line; std::getline(lines, line);)
+          if (line.find("error:") != std::string::npos)
+            output += std::regex_replace(line,
+                                         std::regex("last residual [^;]*"),
+                                         "last residual R") +
+                      "\n";
+      }
     deallog << name << ": exit status " << status << std::endl << output;
   }
 
@@ -121,6 +136,15 @@ main()
   run_case("Guccione without volumetric term",
            good_scene +
              "subsection Materials\n  set Passive law = Guccione\nend\n");
+  // The good scene has linear elements, which the mixed forms cannot use.
+  run_case("mixed penalty on linear elements",
+           good_scene + "subsection Materials\n  set Passive law = Guccione\n"
+                        "  set Incompressibility = mixed penalty\nend\n");
+  run_case("mixed penalty without bulk modulus",
+           good_scene + "subsection Materials\n  set Passive law = Guccione\n"
+                        "  set Incompressibility = mixed penalty\n"
+                        "  set Bulk modulus = 0\nend\n",
+           "--set \"Finite element/Polynomial degree=2\"");
   const std::string bcs =
     good_scene + "subsection Active law\n  set Type = BCS\nend\n";
   run_case("negative mu", bcs, "--set \"Active law/BCS/mu=-70\"");
@@ -166,7 +190,8 @@ main()
   run_case(
     "a load that inverts the elements",
     good_scene,
-    "--set \"Boundary conditions/Pressure=50*t\" --set Output/Directory=results_inverting");
+    "--set \"Boundary conditions/Pressure=50*t\" --set Output/Directory=results_inverting",
+    true);
   run_case("unknown override", good_scene, "--set Mesh/Colour=red");
   run_case("override out of range", good_scene, "--set \"Time/Time step=-1\"");
   // Command line.

@@ -415,27 +415,6 @@ namespace
       }
   }
 
-  std::map<std::string, std::vector<double>>
-  read_statistics(const std::string &file)
-  {
-    std::map<std::string, std::vector<double>> columns;
-    std::istringstream                         in(read_file(file));
-    std::string                                line;
-    std::getline(in, line);
-    std::vector<std::string> names;
-    std::istringstream       header(line);
-    for (std::string name; std::getline(header, name, ',');)
-      names.push_back(name);
-    while (std::getline(in, line))
-      {
-        std::istringstream row(line);
-        std::string        value;
-        for (std::size_t i = 0; std::getline(row, value, ','); ++i)
-          columns[names[i]].push_back(std::stod(value));
-      }
-    return columns;
-  }
-
   void
   scene()
   {

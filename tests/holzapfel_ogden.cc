@@ -3,7 +3,8 @@
 // AD stress at random deformations (near F = I and at 30 % fibre stretch)
 // in a random orthonormal frame; the fibre and sheet terms switched off in
 // compression; and P of the uniaxial stretch F = diag(lambda, lambda^-1/2,
-// lambda^-1/2) along f0 = e1 against its closed form.
+// lambda^-1/2) along f0 = e1 against its closed form; the full I1 where
+// J != 1.
 #include <deal.II/base/numbers.h>
 #include <deal.II/base/symmetric_tensor.h>
 
@@ -302,5 +303,44 @@ main()
       {
         deallog << "fibre stretch 3: " << error_message(exc) << std::endl;
       }
+  }
+
+  // 5. I1 = full (the 2025 benchmark's form) where J != 1: with F =
+  // diag(0.95, 0.97, 1.02) the fibre e1 and the sheet e2 are in compression,
+  // so P = psi1 2 F, psi1 = a/2 exp(b (tr C - 3)); the isochoric form gives
+  // another stress, and the AD tangent of the full form agrees with central
+  // differences at random deformations.
+  {
+    const double  a = 59, b = 8.023;
+    MaterialFrame frame;
+    frame.fibre[0]  = 1;
+    frame.sheet[1]  = 1;
+    frame.normal[2] = 1;
+    Tensor<2, 3> F;
+    F[0][0]               = 0.95;
+    F[1][1]               = 0.97;
+    F[2][2]               = 1.02;
+    const double       I1 = 0.95 * 0.95 + 0.97 * 0.97 + 1.02 * 1.02;
+    const Tensor<2, 3> P  = a * std::exp(b * (I1 - 3.)) * F;
+    const Material     m  = law_alone("  set I1 = full\n");
+    StressResponse     full, isochoric;
+    passive_response(m, F, 0., frame, false, full);
+    passive_response(law_alone(), F, 0., frame, false, isochoric);
+    deallog << "I1 = full, J = " << determinant(F)
+            << ": |P_AD - P| / |P| < 1e-12: "
+            << ((full.P - P).norm() < 1e-12 * P.norm() ? "yes" : "NO")
+            << "; isochoric I1 differs by |dP| / |P| = "
+            << (isochoric.P - P).norm() / P.norm() << std::endl;
+    double error = 0;
+    for (unsigned int sample = 0; sample < 3; ++sample)
+      {
+        const MaterialFrame random = random_frame();
+        error                      = std::max(error,
+                         tangent_error(material("penalty", "  set I1 = full\n"),
+                                       deformation(random, 0.3, -0.12, 0.03),
+                                       random));
+      }
+    deallog << "I1 = full, penalty: tangent error < 1e-6: "
+            << (error < 1e-6 ? "yes" : "NO") << std::endl;
   }
 }

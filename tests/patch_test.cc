@@ -63,9 +63,11 @@ check(const std::string &name, const std::string &settings)
                         simplex ?
                                         static_cast<const Quadrature<3> &>(tet_quadrature) :
                                         static_cast<const Quadrature<3> &>(hex_quadrature),
-                        update_gradients);
+                        update_values | update_gradients);
   std::vector<Tensor<2, 3>> grad_u(fe_values.n_quadrature_points);
-  double                    error = 0;
+  std::vector<double>       p(fe_values.n_quadrature_points);
+  const bool                mixed = dof_handler.get_fe().n_components() > 3;
+  double                    error = 0, pressure_error = 0;
   for (const auto &cell : dof_handler.active_cell_iterators())
     {
       fe_values.reinit(cell);
@@ -73,11 +75,26 @@ check(const std::string &name, const std::string &settings)
         solid.get_solution(), grad_u);
       for (const auto &g : grad_u)
         error = std::max(error, (g - F0_minus_I).norm());
+      // The mixed penalty's pressure is U'(det F0) = kappa/2 (J - 1/J).
+      if (mixed)
+        {
+          fe_values[FEValuesExtractors::Scalar(3)].get_function_values(
+            solid.get_solution(), p);
+          const double J = determinant(unit_symmetric_tensor<3>() + F0_minus_I);
+          for (const double value : p)
+            pressure_error =
+              std::max(pressure_error,
+                       std::abs(value - scene.materials.bulk_modulus / 2 *
+                                          (J - 1 / J)));
+        }
     }
   deallog << name << ": converged " << (report.converged ? "yes" : "NO")
           << ", Newton iterations " << report.iterations
           << ", max |grad u - (F0 - I)| = " << error
           << (error < 1e-10 ? "  (exact: yes)" : "  (exact: NO)") << std::endl;
+  if (mixed)
+    deallog << name << ": max |p - U'(det F0)| < 1e-10: "
+            << (pressure_error < 1e-10 ? "yes" : "NO") << std::endl;
 }
 
 int
@@ -98,4 +115,7 @@ main()
   check("neo-Hooke P2 tetrahedra", neo_hooke + tets);
   check("Guccione penalty Q2 hexahedra", guccione);
   check("Guccione penalty P2 tetrahedra", guccione + tets);
+  const std::string mixed = replace_all(guccione, "penalty", "mixed penalty");
+  check("Guccione mixed penalty Q2/Q1 hexahedra", mixed);
+  check("Guccione mixed penalty P2/P1 tetrahedra", mixed + tets);
 }

@@ -102,6 +102,12 @@ namespace tangent_finite_differences_check
       neo_hooke + q1 +
         "subsection Materials\n subsection neo-Hooke\n  set Tangent = hand-coded\n end\nend\n");
     check("Guccione Q2/Q1 hexahedra", guccione_exact);
+    // The mixed penalty with kappa near the stiffness of the law, so that
+    // the pressure-pressure block -1/U''(J_p) weighs in K d.
+    check(
+      "Guccione Q2/Q1 hexahedra, mixed penalty",
+      "subsection Materials\n set Passive law = Guccione\n"
+      " set Incompressibility = mixed penalty\n set Bulk modulus = 5\nend\n");
     check("Guccione Q1 hexahedra, penalty", guccione_penalty + q1);
     check("Guccione P2/P1 tetrahedra", guccione_exact + tets);
     check("Guccione P2 tetrahedra, penalty", guccione_penalty + tets);
@@ -120,6 +126,10 @@ namespace tangent_finite_differences_check
     check("Holzapfel-Ogden Q2/Q1 truncated ellipsoid, helix fibres, "
           "transmural sheets",
           holzapfel_ogden + " set Incompressibility = exact\nend\n",
+          ellipsoid);
+    check("Holzapfel-Ogden Q2/Q1 truncated ellipsoid, mixed penalty",
+          holzapfel_ogden + " set Incompressibility = mixed penalty\n"
+                            " set Bulk modulus = 200\nend\n",
           ellipsoid);
     check("Holzapfel-Ogden Q2 truncated ellipsoid, penalty",
           holzapfel_ogden +
@@ -310,7 +320,9 @@ namespace stress_objectivity_check
       {"Guccione + penalty", material("Guccione", "penalty")},
       {"Guccione + pressure", material("Guccione", "exact")},
       {"Holzapfel-Ogden + penalty", material("Holzapfel-Ogden", "penalty")},
-      {"Holzapfel-Ogden + pressure", material("Holzapfel-Ogden", "exact")}};
+      {"Holzapfel-Ogden + pressure", material("Holzapfel-Ogden", "exact")},
+      {"Holzapfel-Ogden + mixed penalty",
+       material("Holzapfel-Ogden", "mixed penalty")}};
     for (const auto &[name, p] : laws)
       {
         const StressResponse r  = response(p, F, fibre);

@@ -154,15 +154,8 @@ namespace sarcomere
   EikonalParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Eikonal");
-    const auto ids = [&](const std::string &entry) {
-      std::set<types::boundary_id> result;
-      for (const int id : Utilities::string_to_int(
-             Utilities::split_string_list(prm.get(entry))))
-        result.insert(id);
-      return result;
-    };
-    stimulus_ids = ids("Stimulus boundary ids");
-    fast_ids     = ids("Fast conduction boundary ids");
+    stimulus_ids = boundary_id_list(prm, "Stimulus boundary ids");
+    fast_ids     = boundary_id_list(prm, "Fast conduction boundary ids");
     stimulus_points.clear();
     for (const std::string &item :
          Utilities::split_string_list(prm.get("Stimulus points"), ';'))

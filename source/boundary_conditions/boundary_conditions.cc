@@ -183,17 +183,10 @@ namespace sarcomere
               benchmark_pressure, "Boundary conditions/Benchmark 2025");
             break;
         }
-      const auto ids = [&](const std::string &entry) {
-        std::set<types::boundary_id> result;
-        for (const int id : Utilities::string_to_int(
-               Utilities::split_string_list(prm.get(entry))))
-          result.insert(id);
-        return result;
-      };
-      robin_normal_ids       = ids("Robin normal boundary ids");
+      robin_normal_ids = boundary_id_list(prm, "Robin normal boundary ids");
       robin_normal_stiffness = prm.get_double("Robin normal stiffness");
       robin_normal_damping   = prm.get_double("Robin normal damping");
-      robin_ids              = ids("Robin boundary ids");
+      robin_ids              = boundary_id_list(prm, "Robin boundary ids");
       robin_stiffness        = prm.get_double("Robin stiffness");
       robin_damping          = prm.get_double("Robin damping");
     }

@@ -150,15 +150,8 @@ namespace sarcomere
                            "Fibres/Sheet source = file."));
     if (!sheet_file.empty())
       sheet_file = resolve_path(scene_directory, sheet_file);
-    const auto ids = [&](const std::string &entry) {
-      std::set<types::boundary_id> result;
-      for (const int id : Utilities::string_to_int(
-             Utilities::split_string_list(prm.get(entry))))
-        result.insert(id);
-      return result;
-    };
-    endocardium_ids  = ids("Endocardium boundary ids");
-    epicardium_ids   = ids("Epicardium boundary ids");
+    endocardium_ids  = boundary_id_list(prm, "Endocardium boundary ids");
+    epicardium_ids   = boundary_id_list(prm, "Epicardium boundary ids");
     const auto radii = [&](const std::string &entry) {
       const auto r = Utilities::string_to_double(
         Utilities::split_string_list(prm.get(entry)));

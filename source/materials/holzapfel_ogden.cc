@@ -193,7 +193,8 @@ namespace sarcomere
 SARCOMERE_REGISTER_PASSIVE_LAW(sarcomere::HolzapfelOgden,
                                "Holzapfel-Ogden",
                                "orthotropic W of Holzapfel and Ogden 2009: "
-                               "exponentials of the isochoric I1, of the "
+                               "exponentials of I1 (isochoric or full, "
+                               "Holzapfel-Ogden/I1), of the "
                                "fibre and sheet stretches I4f, I4s (in "
                                "tension only) and of the fibre-sheet shear "
                                "I8fs; with as or afs > 0 it needs "

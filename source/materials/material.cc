@@ -5,10 +5,11 @@ namespace sarcomere
 {
   namespace
   {
-    const NamedChoice<Incompressibility>
-      incompressibility_choice({{"none", Incompressibility::none},
-                                {"penalty", Incompressibility::penalty},
-                                {"exact", Incompressibility::exact}});
+    const NamedChoice<Incompressibility> incompressibility_choice(
+      {{"none", Incompressibility::none},
+       {"penalty", Incompressibility::penalty},
+       {"mixed penalty", Incompressibility::mixed_penalty},
+       {"exact", Incompressibility::exact}});
   } // namespace
 
   void
@@ -28,14 +29,18 @@ namespace sarcomere
                         Patterns::Selection(incompressibility_choice.pattern()),
                         "none: the passive law alone (compressible laws "
                         "only); penalty: add U(J) = kappa/4 (J^2 - 1 - 2 ln "
-                        "J); exact: J = 1 by a pressure field (Taylor-Hood, "
-                        "needs polynomial degree >= 2).");
+                        "J) at every quadrature point; mixed penalty: the "
+                        "same U through a pressure field p = U'(J) "
+                        "(Taylor-Hood, needs polynomial degree >= 2), which "
+                        "does not lock when kappa is large against the "
+                        "shear stiffness; exact: J = 1 by a pressure field "
+                        "(Taylor-Hood, needs polynomial degree >= 2).");
       prm.declare_entry("Bulk modulus",
                         "1000",
                         Patterns::Double(0.,
                                          Patterns::Double::max_double_value),
                         "Penalty kappa of U(J) [stress unit]; used with "
-                        "Incompressibility = penalty.");
+                        "Incompressibility = penalty and mixed penalty.");
       prm.declare_entry("Density",
                         "0",
                         Patterns::Double(0.,
@@ -92,9 +97,10 @@ namespace sarcomere
                 ExcMessage("Materials/" + law_name +
                            "/Tangent = hand-coded needs Materials/"
                            "Incompressibility = none."));
-    AssertThrow(incompressibility != Incompressibility::penalty ||
+    AssertThrow((incompressibility != Incompressibility::penalty &&
+                 incompressibility != Incompressibility::mixed_penalty) ||
                   bulk_modulus > 0,
                 ExcMessage("Materials/Bulk modulus must be > 0 with "
-                           "Incompressibility = penalty."));
+                           "Incompressibility = penalty or mixed penalty."));
   }
 } // namespace sarcomere

@@ -128,7 +128,9 @@ namespace sarcomere
                          StressResponse      &response)
     {
       constexpr bool tangent = std::is_same_v<ADNumber, SecondDerivatives>;
-      const bool mixed = material.incompressibility == Incompressibility::exact;
+      const bool     mixed =
+        material.incompressibility == Incompressibility::exact ||
+        material.incompressibility == Incompressibility::mixed_penalty;
 
       const Tensor<2, 3>           F_inv_T = transpose(invert(F));
       const Tensor<2, 3, ADNumber> F_ad =
@@ -137,7 +139,8 @@ namespace sarcomere
       if (material.incompressibility == Incompressibility::penalty)
         psi += volumetric_penalty_energy(ADNumber(determinant(F_ad)),
                                          material.bulk_modulus);
-      response.constraint = 0;
+      response.constraint     = 0;
+      response.dconstraint_dp = 0;
       if (mixed)
         {
           const ADNumber J = determinant(F_ad);
@@ -145,6 +148,16 @@ namespace sarcomere
           response.constraint = value(J) - 1.0;
           if constexpr (tangent)
             response.dP_dp = F * twice_symmetric_gradient(J);
+          // The mixed penalty, Psi + p (J - 1) - U*(p): J - J_p and
+          // -dJ_p/dp = -1/U''(J_p) (eq. 2.3b).
+          if (material.incompressibility == Incompressibility::mixed_penalty)
+            {
+              const double kappa = material.bulk_modulus;
+              const double J_p   = penalty_volume_ratio(pressure, kappa);
+              response.constraint -= J_p - 1.0;
+              response.dconstraint_dp =
+                -1.0 / volumetric_penalty_stiffness(J_p, kappa);
+            }
         }
 
       const Tensor<2, 3> S = twice_symmetric_gradient(psi);
@@ -194,6 +207,7 @@ namespace sarcomere
   {
     if (!(determinant(F) > 0))
       throw StepFailure("Inverted element: det F <= 0 at a quadrature point.");
+    response.dconstraint_dp = 0;
     if (material.law->has_closed_form())
       material.law->closed_form_response(F, tangent, response);
     else if (tangent)

@@ -79,6 +79,9 @@ namespace sarcomere
     std::vector<Tensor<2, 3>>        grad_u(d.quadrature.size()),
       grad_v(d.quadrature.size());
     std::vector<Tensor<1, 3>> v(d.quadrature.size());
+    std::vector<double>       p(d.quadrature.size());
+    const bool                mixed_penalty =
+      material.incompressibility == Incompressibility::mixed_penalty;
     std::vector<Tensor<1, 3>> u_face(d.face_quadrature.size()),
       u_face_old(d.face_quadrature.size());
     std::vector<Tensor<2, 3>> grad_u_face(d.face_quadrature.size());
@@ -97,6 +100,8 @@ namespace sarcomere
       {
         fe_values.reinit(cell);
         fe_values[displacement].get_function_gradients(u, grad_u);
+        if (mixed_penalty)
+          fe_values[FEValuesExtractors::Scalar(3)].get_function_values(u, p);
         if (dynamic)
           fe_values[displacement].get_function_values(velocity, v);
         if (viscous)
@@ -112,6 +117,16 @@ namespace sarcomere
               stored += volumetric_penalty_energy(determinant(F),
                                                   material.bulk_modulus) *
                         JxW;
+            // p (J - 1) - U*(p) = U(J_p) + p (J - J_p) (eq. 2.3b).
+            if (mixed_penalty)
+              {
+                const double J_p =
+                  penalty_volume_ratio(p[q], material.bulk_modulus);
+                stored +=
+                  (volumetric_penalty_energy(J_p, material.bulk_modulus) +
+                   p[q] * (determinant(F) - J_p)) *
+                  JxW;
+              }
             const double strain = fibre_strain(F, point.frame.fibre);
             const double stress = point.active_stress;
             if (dynamic)

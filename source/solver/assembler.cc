@@ -280,6 +280,10 @@ namespace sarcomere
                   terms.matrix(i, j) +=
                     (response.dP_dp[c_j] * fe_values.shape_grad(j, q)) *
                     fe_values.shape_value(i, q) * JxW;
+                else
+                  terms.matrix(i, j) += response.dconstraint_dp *
+                                        fe_values.shape_value(i, q) *
+                                        fe_values.shape_value(j, q) * JxW;
               }
           }
       }

@@ -50,7 +50,9 @@ namespace sarcomere
                     /*allow_artificial_cells=*/true)
     , dof_handler(triangulation)
     , scene(scene)
-    , mixed_(scene.materials.incompressibility == Incompressibility::exact)
+    , mixed_(scene.materials.incompressibility == Incompressibility::exact ||
+             scene.materials.incompressibility ==
+               Incompressibility::mixed_penalty)
   {
     dirichlet_displacement = std::make_unique<SpaceTimeFunction>(
       scene.boundary_conditions.dirichlet_displacement,
@@ -104,6 +106,9 @@ namespace sarcomere
       }
     if (scene.materials.incompressibility == Incompressibility::penalty)
       description_ += ", volumetric penalty";
+    else if (scene.materials.incompressibility ==
+             Incompressibility::mixed_penalty)
+      description_ += ", mixed volumetric penalty";
   }
 
   void

@@ -42,6 +42,16 @@ namespace sarcomere
     };
   } // namespace
 
+  std::set<types::boundary_id>
+  boundary_id_list(const ParameterHandler &prm, const std::string &entry)
+  {
+    std::set<types::boundary_id> result;
+    for (const int id :
+         Utilities::string_to_int(Utilities::split_string_list(prm.get(entry))))
+      result.insert(id);
+    return result;
+  }
+
   std::string
   format_point(const Point<3> &p)
   {

@@ -19,9 +19,10 @@ namespace sarcomere
   // How the constraint J = 1 of the nearly incompressible tissue is treated.
   enum class Incompressibility
   {
-    none,    // compressible law, the volumetric part is the law's own
-    penalty, // U(J) = kappa/4 (J^2 - 1 - 2 ln J)
-    exact    // Lagrange multiplier p: Psi + p (J - 1), mixed u-p elements
+    none,          // compressible law, the volumetric part is the law's own
+    penalty,       // U(J) = kappa/4 (J^2 - 1 - 2 ln J)
+    mixed_penalty, // the same U through a pressure field (eq. 2.3b)
+    exact          // Lagrange multiplier p: Psi + p (J - 1), mixed u-p elements
   };
 
   struct Material
@@ -46,6 +47,23 @@ namespace sarcomere
   volumetric_penalty_energy(const Number &J, const double kappa)
   {
     return 0.25 * kappa * (J * J - 1.0 - 2.0 * std::log(J));
+  }
+
+  // The volume ratio of the pressure p of the penalty, U'(J_p) = p with
+  // U' = kappa/2 (J - 1/J): J_p = p/kappa + sqrt((p/kappa)^2 + 1)
+  // (eq. 2.3b).
+  inline double
+  penalty_volume_ratio(const double p, const double kappa)
+  {
+    const double s = p / kappa;
+    return s + std::sqrt(s * s + 1.0);
+  }
+
+  // U''(J) = kappa/2 (1 + 1/J^2).
+  inline double
+  volumetric_penalty_stiffness(const double J, const double kappa)
+  {
+    return 0.5 * kappa * (1.0 + 1.0 / (J * J));
   }
 } // namespace sarcomere
 

@@ -16,12 +16,16 @@ namespace sarcomere
   // Psi(F, p) = W(F) + p (J - 1): its derivatives give
   //   P = dPsi/dF,  constraint = dPsi/dp = J - 1,
   //   A = d2Psi/dF2, dP_dp = d2Psi/dFdp = J F^-T.
+  // With Incompressibility = mixed penalty, Psi(F, p) = W(F) + p (J - 1)
+  // - U*(p), U* the Legendre transform of U: constraint = J - J_p,
+  // dconstraint_dp = -dJ_p/dp.
   struct StressResponse
   {
-    Tensor<2, 3> P;          // first Piola-Kirchhoff stress
-    Tensor<4, 3> A;          // dP/dF
-    Tensor<2, 3> dP_dp;      // dP/dp (mixed only)
-    double       constraint; // J - 1 (mixed only)
+    Tensor<2, 3> P;              // first Piola-Kirchhoff stress
+    Tensor<4, 3> A;              // dP/dF
+    Tensor<2, 3> dP_dp;          // dP/dp (mixed only)
+    double       constraint;     // J - 1 [- (J_p - 1)] (mixed only)
+    double       dconstraint_dp; // -1/U''(J_p) (mixed penalty only)
   };
 
   // Passive (plus pressure) response. With `tangent` false only P and the

@@ -6,6 +6,7 @@
 #include <deal.II/base/exceptions.h>
 
 #include <deal.II/base/function_parser.h>
+#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 #include <deal.II/grid/tria.h>
 
@@ -66,6 +67,11 @@ namespace sarcomere
   std::vector<Point<3>>
   boundary_vertex_points(const Triangulation<3>             &triangulation,
                          const std::set<types::boundary_id> &ids);
+
+  // The boundary ids of a comma-separated list entry (Patterns::List of
+  // integers) of `prm`.
+  std::set<types::boundary_id>
+  boundary_id_list(const ParameterHandler &prm, const std::string &entry);
 
   // "(x, y, z)" with 6 significant digits, for messages.
   std::string
