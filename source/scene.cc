@@ -102,6 +102,42 @@ namespace sarcomere
                            "or P2/P1); degree 1 would lock or be unstable."));
   }
 
+  namespace
+  {
+    // "Subsection/Entry" -> value of every entry of `prm`, from its short
+    // listing ("subsection S", "set E = V", "end").
+    std::map<std::string, std::string>
+    entry_values(const ParameterHandler &prm)
+    {
+      std::ostringstream listing;
+      prm.print_parameters(listing, ParameterHandler::ShortPRM);
+      std::map<std::string, std::string> result;
+      std::vector<std::string>           path;
+      std::istringstream                 lines(listing.str());
+      for (std::string line; std::getline(lines, line);)
+        {
+          line = Utilities::trim(line);
+          if (line.rfind("subsection ", 0) == 0)
+            path.push_back(Utilities::trim(line.substr(11)));
+          else if (line == "end" && !path.empty())
+            path.pop_back();
+          else if (line.rfind("set ", 0) == 0)
+            {
+              const auto        equal = line.find('=');
+              const std::string name =
+                Utilities::trim(line.substr(4, equal - 4));
+              std::string key;
+              for (const std::string &section : path)
+                key += section + "/";
+              result[key + name] = equal == std::string::npos ?
+                                     "" :
+                                     Utilities::trim(line.substr(equal + 1));
+            }
+        }
+      return result;
+    }
+  } // namespace
+
   void
   Scene::read(const std::string              &file,
               const std::vector<std::string> &overrides)
@@ -199,6 +235,7 @@ namespace sarcomere
                     ExcMessage("In the scene " + file + ": " +
                                error_message(exc)));
       }
+    entries = entry_values(prm);
   }
 
 } // namespace sarcomere

@@ -5,7 +5,8 @@
 // during output leaves solution.pvd and every VTU file it names complete;
 // a second run into the same folder is refused while the first one runs, and
 // a re-run replaces the earlier run's files; a heartbeat resumes with its
-// circulation.
+// circulation; a checkpoint with a changed byte is not used, and another
+// scene (an entry other than Time/End time and Output) cannot resume one.
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -118,6 +119,47 @@ main()
           << (read_file("damaged/statistics.csv") == full ? "identical" :
                                                             "DIFFERENT")
           << std::endl;
+
+  // A byte of the newest checkpoint changed (a value, not its end mark): its
+  // checksum refuses it and the one before it is taken.
+  shell(run("changed",
+            "--set \"Output/Write VTU=false\" --set \"Time/End time=0.3\""));
+  {
+    std::fstream file("changed/checkpoint-00060.bin",
+                      std::ios::in | std::ios::out | std::ios::binary);
+    file.seekg(0, std::ios::end);
+    const std::streamoff middle = file.tellg() / 2;
+    char                 byte;
+    file.seekg(middle);
+    file.get(byte);
+    file.seekp(middle);
+    file.put(static_cast<char>(byte ^ 0x10));
+  }
+  const int changed = run_sarcomere(
+    scene + end_time +
+      " --set Output/Directory=changed --set \"Output/Checkpoint interval=10\""
+      " --set \"Output/Write VTU=false\" --resume",
+    output);
+  deallog << "a byte of the newest checkpoint changed: exit status " << changed
+          << (output.find("resuming at step 50") != std::string::npos ?
+                ", resumed at step 50" :
+                ", NOT at step 50")
+          << ", statistics.csv "
+          << (read_file("changed/statistics.csv") == full ? "identical" :
+                                                            "DIFFERENT")
+          << std::endl;
+
+  // Another scene cannot resume the checkpoint (another time step here);
+  // the end time may change.
+  const int other = run_sarcomere(
+    scene + end_time +
+      " --set Output/Directory=changed --set \"Output/Checkpoint interval=10\""
+      " --set \"Time/Time step=0.004\" --resume",
+    output);
+  deallog << "resumed by another scene: exit status " << other << std::endl
+          << replace_all(output,
+                         std::filesystem::current_path().string() + "/",
+                         "");
 
   // Kills during output, at different moments.
   bool all_complete = true;

@@ -17,6 +17,7 @@
 #include <sarcomere/solver/solver_parameters.h>
 #include <sarcomere/utilities/input.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +62,10 @@ namespace sarcomere
 
     // The folder of the scene file: relative paths in it resolve against it.
     std::string directory;
+
+    // Every entry as read, "Subsection/Entry" -> value, the overrides
+    // applied (what a checkpoint compares, checkpoint.h).
+    std::map<std::string, std::string> entries;
 
   private:
     void

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -25,6 +26,98 @@ namespace sarcomere
     // Marks a checkpoint that was written to its end.
     const std::string end_mark = "sarcomere checkpoint end";
   } // namespace
+
+  std::map<std::string, std::string>
+  scene_fingerprint(const std::map<std::string, std::string> &entries)
+  {
+    std::map<std::string, std::string> result;
+    for (const auto &[name, value] : entries)
+      if (name.rfind("Output/", 0) != 0 && name != "Time/End time")
+        result[name] = value;
+    return result;
+  }
+
+  std::string
+  fingerprint_difference(const std::map<std::string, std::string> &saved,
+                         const std::map<std::string, std::string> &current)
+  {
+    std::set<std::string> names;
+    for (const auto &[name, value] : saved)
+      names.insert(name);
+    for (const auto &[name, value] : current)
+      names.insert(name);
+    std::string  result;
+    unsigned int n = 0;
+    for (const std::string &name : names)
+      {
+        const auto        a = saved.find(name), b = current.find(name);
+        const std::string was = a == saved.end() ? "(absent)" : a->second;
+        const std::string now = b == current.end() ? "(absent)" : b->second;
+        if (was == now)
+          continue;
+        if (n++ < 3)
+          result += (result.empty() ? "" : "; ") + name + " = " + was +
+                    " in the checkpoint, " + now + " now";
+      }
+    if (n > 3)
+      result += "; and " + std::to_string(n - 3) + " more";
+    return result;
+  }
+
+  namespace
+  {
+    struct FNV1a
+    {
+      std::uint64_t hash = 14695981039346656037ull;
+      void
+      add(const void *data, const std::size_t size)
+      {
+        const auto *bytes = static_cast<const unsigned char *>(data);
+        for (std::size_t i = 0; i < size; ++i)
+          hash = (hash ^ bytes[i]) * 1099511628211ull;
+      }
+      void
+      add(const std::string &s)
+      {
+        const std::size_t size = s.size();
+        add(&size, sizeof(size));
+        add(s.data(), size);
+      }
+      void
+      add(const double x)
+      {
+        add(&x, sizeof(x));
+      }
+    };
+  } // namespace
+
+  std::uint64_t
+  checkpoint_checksum(const Checkpoint &c)
+  {
+    FNV1a h;
+    h.add(&c.step, sizeof(c.step));
+    h.add(c.time);
+    h.add(&c.statistics_rows, sizeof(c.statistics_rows));
+    for (const auto &[t, file] : c.pvd_records)
+      {
+        h.add(t);
+        h.add(file);
+      }
+    for (const auto &[name, values] : c.state)
+      {
+        h.add(name);
+        const std::size_t size = values.size();
+        h.add(&size, sizeof(size));
+        for (const double x : values)
+          h.add(x);
+      }
+    for (const auto &[name, value] : c.scene)
+      {
+        h.add(name);
+        h.add(value);
+      }
+    return h.hash;
+  }
 
   std::string
   checkpoint_suffix(const unsigned int rank, const unsigned int n_ranks)
@@ -59,9 +152,11 @@ namespace sarcomere
     const std::string file = directory + "/checkpoint-" +
                              Utilities::int_to_string(checkpoint.step, 5) +
                              suffix;
+    Checkpoint sealed = checkpoint;
+    sealed.checksum   = checkpoint_checksum(sealed);
     write_file_atomically(file, [&](std::ostream &out) {
       boost::archive::binary_oarchive archive(out);
-      archive << checkpoint << end_mark;
+      archive << sealed << end_mark;
     });
     std::vector<std::string> files = checkpoint_files(directory, suffix);
     for (unsigned int i = 0; i + 2 < files.size(); ++i)
@@ -84,9 +179,14 @@ namespace sarcomere
             Checkpoint                      checkpoint;
             std::string                     mark;
             archive >> checkpoint >> mark;
-            if (mark == end_mark && checkpoint.step <= max_step)
+            // A checkpoint whose data changed after it was written is
+            // unreadable, as a torn one is.
+            const bool whole =
+              mark == end_mark &&
+              checkpoint.checksum == checkpoint_checksum(checkpoint);
+            if (whole && checkpoint.step <= max_step)
               return checkpoint;
-            if (mark == end_mark)
+            if (whole)
               continue;
           }
         catch (...)

@@ -244,7 +244,15 @@ namespace sarcomere
     unsigned int n_newton = 0;
     if (resume)
       {
-        const Checkpoint c = directory.read_checkpoint();
+        const Checkpoint  c = directory.read_checkpoint();
+        const std::string difference =
+          fingerprint_difference(c.scene, scene_fingerprint(scene.entries));
+        AssertThrow(difference.empty(),
+                    ExcMessage("--resume: the checkpoint in " +
+                               scene.output.directory +
+                               " was written by another scene (" + difference +
+                               "); only Time/End time and the Output entries "
+                               "may change on a resume."));
         collectively(
           comm,
           [&]() {
@@ -317,6 +325,7 @@ namespace sarcomere
             save(c.state);
             step_control.save(c.state);
             c.state["run/newton iterations"] = {double(n_newton)};
+            c.scene                          = scene_fingerprint(scene.entries);
             directory.write_checkpoint(c);
           }
       }

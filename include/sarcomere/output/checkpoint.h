@@ -7,6 +7,7 @@
 
 #include <sarcomere/base/state.h>
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -24,14 +25,34 @@ namespace sarcomere
     // (Solid::save): the solution and its history, the quadrature points,
     // the coupling, the kept Jacobian, the step control, ...
     StateMap state;
+    // The scene that wrote it: every entry that can change the solution
+    // (scene_fingerprint()).
+    std::map<std::string, std::string> scene;
+    // FNV-1a of everything above, bit for bit (checkpoint_checksum()).
+    std::uint64_t checksum = 0;
 
     template <class Archive>
     void
     serialize(Archive &archive, const unsigned int /*version*/)
     {
-      archive &step &time &statistics_rows &pvd_records &state;
+      archive &step &time &statistics_rows &pvd_records &state &scene &checksum;
     }
   };
+
+  // The entries of Scene::entries that a resumed run must share with the
+  // run that wrote the checkpoint: all but Output/... and Time/End time.
+  std::map<std::string, std::string>
+  scene_fingerprint(const std::map<std::string, std::string> &entries);
+
+  // Empty if `saved` and `current` agree; else the entries that differ
+  // (at most three), "Section/Entry = saved (checkpoint), current (now)".
+  std::string
+  fingerprint_difference(const std::map<std::string, std::string> &saved,
+                         const std::map<std::string, std::string> &current);
+
+  // FNV-1a over the step, time, rows, records, state and scene of `c`.
+  std::uint64_t
+  checkpoint_checksum(const Checkpoint &c);
 
   // ".bin" for a serial run, "-rankRRRRofNNNN.bin" for one rank's part of
   // a parallel run's checkpoint (the owned DoFs and quadrature points).
