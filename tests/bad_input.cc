@@ -136,6 +136,14 @@ main()
   run_case("Guccione without volumetric term",
            good_scene +
              "subsection Materials\n  set Passive law = Guccione\nend\n");
+  run_case("every degree of freedom fixed",
+           replace_all(good_scene,
+                       "set Dirichlet = 0: xyz",
+                       "set Dirichlet = 0: xyz; 1: xyz; 2: xyz; 3: xyz; 4: "
+                       "xyz; 5: xyz"));
+  run_case("shear modulus beyond double precision",
+           good_scene,
+           "--set \"Materials/neo-Hooke/Shear modulus=1e308\"");
   // The good scene has linear elements, which the mixed forms cannot use.
   run_case("mixed penalty on linear elements",
            good_scene + "subsection Materials\n  set Passive law = Guccione\n"

@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <exception>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include <Epetra_CrsMatrix.h>
 
@@ -23,6 +25,17 @@ namespace sarcomere
     , timer(timer)
     , linear_solver(scene.linear_solver, discretisation, timer)
   {}
+
+  namespace
+  {
+    std::string
+    format_number(const double x)
+    {
+      std::ostringstream out;
+      out << std::setprecision(3) << x;
+      return out.str();
+    }
+  } // namespace
 
   // The force scale of the problem: the largest diagonal entry of the
   // Jacobian in the reference configuration (a stiffness times a length)
@@ -45,24 +58,47 @@ namespace sarcomere
       std::vector<double>(assembler.n_coupled_cavities(), 0.));
     assembler.assemble(zero, nullptr, &matrix, d.zero_constraints);
     double                  stiffness = 0;
-    types::global_dof_index offset    = 0;
+    types::global_dof_index offset = 0, n_free = 0;
+    bool                    finite = true;
     for (unsigned int b = 0; b < d.dofs_per_block.size(); ++b)
       {
         for (const auto i : d.owned_partitioning[b])
           if (!d.zero_constraints.is_constrained(offset + i))
-            stiffness =
-              std::max(stiffness, std::abs(matrix.block(b, b).diag_element(i)));
+            {
+              ++n_free;
+              const double a = std::abs(matrix.block(b, b).diag_element(i));
+              finite         = finite && std::isfinite(a);
+              stiffness      = std::max(stiffness, a);
+            }
         offset += d.dofs_per_block[b];
       }
+    AssertThrow(Utilities::MPI::sum(n_free, d.mpi_communicator) > 0,
+                ExcMessage("Every degree of freedom is fixed by Boundary "
+                           "conditions/Dirichlet: there is nothing to solve. "
+                           "Check its boundary ids against the mesh's (a mesh "
+                           "file whose faces all have id 0 puts them all "
+                           "under 0: xyz)."));
+    AssertThrow(Utilities::MPI::min(finite ? 1 : 0, d.mpi_communicator) == 1,
+                ExcMessage("The Jacobian in the reference configuration is "
+                           "not finite (NaN or infinite): a material "
+                           "parameter or the mesh size is beyond what double "
+                           "precision can hold."));
     double diameter = 0;
     for (const auto &cell : d.owned_cells())
       diameter = std::max(diameter, cell->diameter());
     force_scale = Utilities::MPI::max(stiffness, d.mpi_communicator) *
                   Utilities::MPI::max(diameter, d.mpi_communicator);
-    AssertThrow(std::isfinite(force_scale) && force_scale > 0,
-                ExcMessage(
-                  "The Jacobian in the reference configuration has no "
-                  "positive diagonal: check the material parameters."));
+    AssertThrow(
+      std::isfinite(force_scale) && force_scale > 0,
+      ExcMessage(
+        "The force scale of the problem, the largest diagonal "
+        "entry of the Jacobian in the reference configuration (" +
+        format_number(Utilities::MPI::max(stiffness, d.mpi_communicator)) +
+        ") times the largest cell diameter (" +
+        format_number(Utilities::MPI::max(diameter, d.mpi_communicator)) +
+        "), is not a positive finite number: the mesh size or "
+        "the material parameters are outside what double "
+        "precision can solve, or the material has no stiffness."));
     reference_volumes = assembler.cavity_volumes();
     cavity_area.clear();
     for (unsigned int k = 0; k < reference_volumes.size(); ++k)
