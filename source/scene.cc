@@ -88,9 +88,7 @@ namespace sarcomere
                            "source = automatic gives an arbitrary one: set "
                            "Fibres/Sheet source = ellipsoid transmural, "
                            "prolate helix or file."));
-    AssertThrow((materials.incompressibility != Incompressibility::exact &&
-                 materials.incompressibility !=
-                   Incompressibility::mixed_penalty) ||
+    AssertThrow(!has_pressure_field(materials.incompressibility) ||
                   finite_element.degree >= 2,
                 ExcMessage("Materials/Incompressibility = " +
                            std::string(materials.incompressibility ==

@@ -21,6 +21,43 @@
 #include "ellipsoid_surface.h"
 #include "tests.h"
 
+namespace
+{
+  // The tangents of the polar and apex charts of `tria` against finite
+  // differences of their intermediate points, along every mesh edge of
+  // each manifold.
+  void
+  check_chart_tangents(const Triangulation<3> &tria)
+  {
+    using sarcomere::TruncatedEllipsoid;
+    for (const types::manifold_id id : {TruncatedEllipsoid::polar_manifold_id,
+                                        TruncatedEllipsoid::apex_manifold_id})
+      {
+        double max_error = 0;
+        for (const auto &cell : tria.active_cell_iterators())
+          if (cell->manifold_id() == id)
+            for (const unsigned int l : cell->line_indices())
+              {
+                const Manifold<3> &manifold = tria.get_manifold(id);
+                const Point<3>     x1       = cell->line(l)->vertex(0);
+                const Point<3>     x2       = cell->line(l)->vertex(1);
+                const Tensor<1, 3> tangent =
+                  manifold.get_tangent_vector(x1, x2);
+                const double   epsilon = 1e-6;
+                const Point<3> x_epsilon =
+                  manifold.get_intermediate_point(x1, x2, epsilon);
+                max_error =
+                  std::max(max_error,
+                           ((x_epsilon - x1) / epsilon - tangent).norm() /
+                             tangent.norm());
+              }
+        deallog << "manifold " << int(id)
+                << ": tangent vs finite difference, relative error < 1e-4: "
+                << (max_error < 1e-4 ? "yes" : "no") << std::endl;
+      }
+  }
+} // namespace
+
 // The hexahedral mesh of the Land 2015 truncated ellipsoid: sizes, boundary
 // vertices on their exact surfaces before and after refinement, MappingQ(2)
 // boundary points, positive Jacobians, the chart gradients, and the wall
@@ -156,31 +193,7 @@ namespace hex_mesh_check
     {
       Triangulation<3> tria;
       make_truncated_ellipsoid(tria, geometry, 1, 1);
-      for (const types::manifold_id id : {TruncatedEllipsoid::polar_manifold_id,
-                                          TruncatedEllipsoid::apex_manifold_id})
-        {
-          double max_error = 0;
-          for (const auto &cell : tria.active_cell_iterators())
-            if (cell->manifold_id() == id)
-              for (const unsigned int l : cell->line_indices())
-                {
-                  const Manifold<3> &manifold = tria.get_manifold(id);
-                  const Point<3>     x1       = cell->line(l)->vertex(0);
-                  const Point<3>     x2       = cell->line(l)->vertex(1);
-                  const Tensor<1, 3> tangent =
-                    manifold.get_tangent_vector(x1, x2);
-                  const double   epsilon = 1e-6;
-                  const Point<3> x_epsilon =
-                    manifold.get_intermediate_point(x1, x2, epsilon);
-                  max_error =
-                    std::max(max_error,
-                             ((x_epsilon - x1) / epsilon - tangent).norm() /
-                               tangent.norm());
-                }
-          deallog << "manifold " << int(id)
-                  << ": tangent vs finite difference, relative error < 1e-4: "
-                  << (max_error < 1e-4 ? "yes" : "no") << std::endl;
-        }
+      check_chart_tangents(tria);
     }
 
     // Wall volume, Jacobians and boundary fit under refinement.
@@ -526,31 +539,7 @@ namespace benchmark_hex_mesh_check
     // Chart gradients against finite differences along the mesh edges.
     {
       make_truncated_ellipsoid(tria, benchmark, 1, 1);
-      for (const types::manifold_id id : {TruncatedEllipsoid::polar_manifold_id,
-                                          TruncatedEllipsoid::apex_manifold_id})
-        {
-          double max_error = 0;
-          for (const auto &cell : tria.active_cell_iterators())
-            if (cell->manifold_id() == id)
-              for (const unsigned int l : cell->line_indices())
-                {
-                  const Manifold<3> &manifold = tria.get_manifold(id);
-                  const Point<3>     x1       = cell->line(l)->vertex(0);
-                  const Point<3>     x2       = cell->line(l)->vertex(1);
-                  const Tensor<1, 3> tangent =
-                    manifold.get_tangent_vector(x1, x2);
-                  const double   epsilon = 1e-6;
-                  const Point<3> x_epsilon =
-                    manifold.get_intermediate_point(x1, x2, epsilon);
-                  max_error =
-                    std::max(max_error,
-                             ((x_epsilon - x1) / epsilon - tangent).norm() /
-                               tangent.norm());
-                }
-          deallog << "manifold " << int(id)
-                  << ": tangent vs finite difference, relative error < 1e-4: "
-                  << (max_error < 1e-4 ? "yes" : "no") << std::endl;
-        }
+      check_chart_tangents(tria);
     }
 
     // Volumes and areas under refinement, with their orders.

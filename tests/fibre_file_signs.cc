@@ -59,8 +59,8 @@ namespace
     FibreParameters parameters;
     parameters.parse_parameters(prm, ".");
     const TruncatedEllipsoid ellipsoid;
-    const FibreField         fibre_field(parameters, triangulation, ellipsoid);
-    const SheetField         sheet_field(parameters, triangulation, ellipsoid);
+    const FibreField fibre_field(parameters, triangulation, ellipsoid, {});
+    const SheetField sheet_field(parameters, triangulation, ellipsoid, {});
 
     const FE_Q<3> fe(1);
     MappingQ<3>   mapping(1);

@@ -135,13 +135,13 @@ namespace
       " set Prolate epicardial radii = 0.035, 0.097\nend\n");
     FibreParameters parameters;
     parameters.parse_parameters(prm, ".");
-    const TruncatedEllipsoid unused;
-    const FibreField         fibres(parameters, tria, unused);
-    const SheetField         sheets(parameters, tria, unused);
+    const TruncatedEllipsoid  unused;
+    const std::vector<double> d = parameters.transmural_coordinate(tria);
+    const FibreField          fibres(parameters, tria, unused, d);
+    const SheetField          sheets(parameters, tria, unused, d);
 
     // d on the surfaces and inside.
-    const std::vector<double> d = parameters.transmural_coordinate(tria);
-    std::vector<int>          surface(tria.n_vertices(), 0);
+    std::vector<int> surface(tria.n_vertices(), 0);
     for (const auto &face : tria.active_face_iterators())
       if (face->at_boundary())
         for (const unsigned int v : face->vertex_indices())

@@ -20,17 +20,6 @@ namespace sarcomere
   {
     const std::string prefix = "Activation/Eikonal/";
 
-    // "a, b, c" of a set of ids.
-    template <typename Ids>
-    std::string
-    format_ids(const Ids &ids)
-    {
-      std::string s;
-      for (const auto id : ids)
-        s += (s.empty() ? "" : ", ") + std::to_string(id);
-      return s;
-    }
-
     // The graph of the mesh vertices in compressed rows: the neighbours of
     // vertex a are neighbours[offsets[a]], ..., neighbours[offsets[a + 1] -
     // 1], sorted; fast[k] says whether the edge to neighbours[k] lies in the
@@ -205,16 +194,10 @@ namespace sarcomere
                                const EikonalParameters &parameters)
   {
     parameters.check();
-    const auto mesh_ids  = triangulation.get_boundary_ids();
     const auto check_ids = [&](const std::set<types::boundary_id> &ids,
                                const std::string                  &entry) {
       for (const auto id : ids)
-        AssertThrow(std::find(mesh_ids.begin(), mesh_ids.end(), id) !=
-                      mesh_ids.end(),
-                    ExcMessage(prefix + entry + " names boundary id " +
-                               std::to_string(id) +
-                               ", which the mesh does not have (it has " +
-                               format_ids(mesh_ids) + ")."));
+        check_boundary_id(triangulation, id, prefix + entry);
     };
     check_ids(parameters.stimulus_ids, "Stimulus boundary ids");
     check_ids(parameters.fast_ids, "Fast conduction boundary ids");

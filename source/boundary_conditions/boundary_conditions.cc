@@ -197,20 +197,10 @@ namespace sarcomere
   BoundaryConditionParameters::check_against(
     const Triangulation<3> &triangulation) const
   {
-    const auto ids   = triangulation.get_boundary_ids();
     const auto check = [&](const types::boundary_id id, const char *entry) {
-      AssertThrow(std::find(ids.begin(), ids.end(), id) != ids.end(),
-                  ExcMessage("Boundary conditions/" + std::string(entry) +
-                             " names boundary id " + std::to_string(id) +
-                             ", which the mesh does not have (it has " +
-                             [&] {
-                               std::string s;
-                               for (const auto i : ids)
-                                 s +=
-                                   (s.empty() ? "" : ", ") + std::to_string(i);
-                               return s;
-                             }() +
-                             ")."));
+      check_boundary_id(triangulation,
+                        id,
+                        "Boundary conditions/" + std::string(entry));
     };
     for (const auto &[id, mask] : dirichlet)
       check(id, "Dirichlet");

@@ -348,19 +348,18 @@ namespace sarcomere
     }
   } // namespace
 
-  FibreField::FibreField(const FibreParameters    &parameters,
-                         const Triangulation<3>   &triangulation,
-                         const TruncatedEllipsoid &ellipsoid)
+  FibreField::FibreField(const FibreParameters     &parameters,
+                         const Triangulation<3>    &triangulation,
+                         const TruncatedEllipsoid  &ellipsoid,
+                         const std::vector<double> &transmural)
     : parameters(parameters)
     , ellipsoid(ellipsoid)
+    , transmural(parameters.source == "prolate helix" ? transmural :
+                                                        std::vector<double>())
   {
-    if (parameters.source == "ellipsoid helix")
+    if (parameters.source == "ellipsoid helix" ||
+        parameters.source == "prolate helix")
       return;
-    if (parameters.source == "prolate helix")
-      {
-        transmural = parameters.transmural_coordinate(triangulation);
-        return;
-      }
     if (parameters.source == "expression")
       {
         expression = make_function_parser<3>(parameters.direction,
@@ -425,14 +424,16 @@ namespace sarcomere
       }
   }
 
-  SheetField::SheetField(const FibreParameters    &parameters,
-                         const Triangulation<3>   &triangulation,
-                         const TruncatedEllipsoid &ellipsoid)
+  SheetField::SheetField(const FibreParameters     &parameters,
+                         const Triangulation<3>    &triangulation,
+                         const TruncatedEllipsoid  &ellipsoid,
+                         const std::vector<double> &transmural)
     : parameters(parameters)
     , ellipsoid(ellipsoid)
+    , transmural(parameters.sheet_source == "prolate helix" ?
+                   transmural :
+                   std::vector<double>())
   {
-    if (parameters.sheet_source == "prolate helix")
-      transmural = parameters.transmural_coordinate(triangulation);
     if (parameters.sheet_source == "file")
       std::tie(per_cell, data) = read_vectors(parameters.sheet_file,
                                               parameters.per_cell,

@@ -21,6 +21,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <sarcomere/fibres/transmural_coordinate.h>
+#include <sarcomere/utilities/input.h>
 
 #include <algorithm>
 #include <map>
@@ -29,36 +30,16 @@
 
 namespace sarcomere
 {
-  namespace
-  {
-    std::string
-    id_list(const std::set<types::boundary_id> &ids)
-    {
-      std::string text;
-      for (const auto id : ids)
-        text += (text.empty() ? "" : ", ") + std::to_string(id);
-      return text;
-    }
-  } // namespace
-
   std::vector<double>
   transmural_coordinate(const Triangulation<3>             &triangulation,
                         const std::set<types::boundary_id> &endocardium,
                         const std::set<types::boundary_id> &epicardium)
   {
-    const auto mesh_ids = triangulation.get_boundary_ids();
-    const std::set<types::boundary_id> present(mesh_ids.begin(),
-                                               mesh_ids.end());
     for (const auto &[ids, entry] :
-         {std::make_pair(&endocardium, "Endocardium"),
-          std::make_pair(&epicardium, "Epicardium")})
+         {std::make_pair(&endocardium, "Fibres/Endocardium boundary ids"),
+          std::make_pair(&epicardium, "Fibres/Epicardium boundary ids")})
       for (const auto id : *ids)
-        AssertThrow(present.count(id) > 0,
-                    ExcMessage("Fibres/" + std::string(entry) +
-                               " boundary ids names boundary id " +
-                               std::to_string(id) +
-                               ", which the mesh does not have (it has " +
-                               id_list(present) + ")."));
+        check_boundary_id(triangulation, id, entry);
     for (const auto id : endocardium)
       AssertThrow(epicardium.count(id) == 0,
                   ExcMessage("Fibres/Endocardium boundary ids and "
@@ -108,10 +89,10 @@ namespace sarcomere
                               std::to_string(face->vertex_index(v)) +
                               " of the mesh lies on the endocardium "
                               "(Fibres/Endocardium boundary ids = " +
-                              id_list(endocardium) +
+                              format_ids(endocardium) +
                               ") and on the epicardium (Fibres/Epicardium "
                               "boundary ids = " +
-                              id_list(epicardium) +
+                              format_ids(epicardium) +
                               "): the transmural coordinate would be 0 and "
                               "1 there."));
                 at = s;

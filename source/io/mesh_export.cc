@@ -73,12 +73,16 @@ namespace sarcomere
                        *fe,
                        at_vertices,
                        update_values | update_quadrature_points);
+    const std::vector<double> transmural =
+      scene.fibres.transmural_coordinate(triangulation);
     const FibreField          fibre_field(scene.fibres,
                                  triangulation,
-                                 scene.mesh.ellipsoid);
+                                 scene.mesh.ellipsoid,
+                                 transmural);
     const SheetField          sheet_field(scene.fibres,
                                  triangulation,
-                                 scene.mesh.ellipsoid);
+                                 scene.mesh.ellipsoid,
+                                 transmural);
     const unsigned int        n_vertices = triangulation.n_vertices();
     std::vector<double>       fibres(3 * n_vertices), sheets(3 * n_vertices);
     std::vector<Tensor<1, 3>> cell_fibres, cell_sheets;
@@ -101,8 +105,6 @@ namespace sarcomere
       depolarization_times(triangulation, scene.activation);
     const std::vector<double> APD =
       action_potential_durations(triangulation, scene.activation);
-    const std::vector<double> transmural =
-      scene.fibres.transmural_coordinate(triangulation);
 
     // Cells: the active cells, then the boundary faces.
     std::vector<std::vector<unsigned int>> cells;

@@ -5,6 +5,7 @@
 #include <deal.II/base/exceptions.h>
 
 #include <sarcomere/io/field_file.h>
+#include <sarcomere/utilities/input.h>
 #include <sarcomere/utilities/input_files.h>
 
 #include <algorithm>
@@ -47,14 +48,6 @@ namespace sarcomere
       float32,
       float64
     };
-
-    std::string
-    format_number(const double x)
-    {
-      std::ostringstream text;
-      text << x;
-      return text.str();
-    }
 
     const std::map<std::string, std::pair<NumberType, unsigned int>>
       number_types = {{"Int8", {NumberType::int8, 1}},

@@ -128,9 +128,7 @@ namespace sarcomere
                          StressResponse      &response)
     {
       constexpr bool tangent = std::is_same_v<ADNumber, SecondDerivatives>;
-      const bool     mixed =
-        material.incompressibility == Incompressibility::exact ||
-        material.incompressibility == Incompressibility::mixed_penalty;
+      const bool     mixed   = has_pressure_field(material.incompressibility);
 
       const Tensor<2, 3>           F_inv_T = transpose(invert(F));
       const Tensor<2, 3, ADNumber> F_ad =

@@ -2,7 +2,6 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/data_out.h>
 
-#include <sarcomere/fibres/fibres.h>
 #include <sarcomere/materials/stress_response.h>
 #include <sarcomere/output/vtu_output.h>
 #include <sarcomere/utilities/output_file.h>
@@ -83,12 +82,12 @@ namespace sarcomere
     for (const CellField &field : fields)
       n_values += field.n_components;
 
-    const FibreParameters &fibres = access.scene().fibres;
-    if (fibres.uses_transmural_coordinate())
+    // d of the prolate helix rule, as the quadrature points took it.
+    const std::vector<double> &at_vertices =
+      access.point_history().transmural_coordinate();
+    if (!at_vertices.empty())
       {
-        const Discretisation     &d = access.discretisation();
-        const std::vector<double> at_vertices =
-          fibres.transmural_coordinate(d.triangulation);
+        const Discretisation &d = access.discretisation();
         linear_dof_handler.reinit(d.triangulation);
         linear_dof_handler.distribute_dofs(*d.linear_fe);
         transmural.reinit(linear_dof_handler.n_dofs());

@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values.h>
 
+#include <sarcomere/boundary_conditions/boundary_conditions.h>
 #include <sarcomere/materials/stress_response.h>
 #include <sarcomere/materials/viscous_stress.h>
 #include <sarcomere/postprocessing/energy_balance.h>
@@ -189,10 +190,13 @@ namespace sarcomere
                     const Tensor<2, 3> F =
                       unit_symmetric_tensor<3>() + grad_u_face[q];
                     const Tensor<1, 3> traction =
-                      pressure->value(fe_face_values.quadrature_point(q),
-                                      access.time()) *
-                      determinant(F) * transpose(invert(F)) *
-                      fe_face_values.normal_vector(q);
+                      follower_pressure(
+                        pressure->value(fe_face_values.quadrature_point(q),
+                                        access.time()),
+                        F,
+                        fe_face_values.normal_vector(q),
+                        false)
+                        .traction;
                     if (accumulate)
                       {
                         sums.pressure +=

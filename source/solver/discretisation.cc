@@ -50,9 +50,7 @@ namespace sarcomere
                     /*allow_artificial_cells=*/true)
     , dof_handler(triangulation)
     , scene(scene)
-    , mixed_(scene.materials.incompressibility == Incompressibility::exact ||
-             scene.materials.incompressibility ==
-               Incompressibility::mixed_penalty)
+    , mixed_(has_pressure_field(scene.materials.incompressibility))
   {
     dirichlet_displacement = std::make_unique<SpaceTimeFunction>(
       scene.boundary_conditions.dirichlet_displacement,

@@ -4,12 +4,11 @@
 #include <sarcomere/base/step_failure.h>
 #include <sarcomere/couplings/coupling.h>
 #include <sarcomere/solver/nonlinear_solver.h>
+#include <sarcomere/utilities/input.h>
 
 #include <cmath>
 #include <exception>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 
 #include <Epetra_CrsMatrix.h>
 
@@ -25,17 +24,6 @@ namespace sarcomere
     , timer(timer)
     , linear_solver(scene.linear_solver, discretisation, timer)
   {}
-
-  namespace
-  {
-    std::string
-    format_number(const double x)
-    {
-      std::ostringstream out;
-      out << std::setprecision(3) << x;
-      return out.str();
-    }
-  } // namespace
 
   // The force scale of the problem: the largest diagonal entry of the
   // Jacobian in the reference configuration (a stiffness times a length)
@@ -86,19 +74,19 @@ namespace sarcomere
     double diameter = 0;
     for (const auto &cell : d.owned_cells())
       diameter = std::max(diameter, cell->diameter());
-    force_scale = Utilities::MPI::max(stiffness, d.mpi_communicator) *
-                  Utilities::MPI::max(diameter, d.mpi_communicator);
-    AssertThrow(
-      std::isfinite(force_scale) && force_scale > 0,
-      ExcMessage(
-        "The force scale of the problem, the largest diagonal "
-        "entry of the Jacobian in the reference configuration (" +
-        format_number(Utilities::MPI::max(stiffness, d.mpi_communicator)) +
-        ") times the largest cell diameter (" +
-        format_number(Utilities::MPI::max(diameter, d.mpi_communicator)) +
-        "), is not a positive finite number: the mesh size or "
-        "the material parameters are outside what double "
-        "precision can solve, or the material has no stiffness."));
+    stiffness   = Utilities::MPI::max(stiffness, d.mpi_communicator);
+    diameter    = Utilities::MPI::max(diameter, d.mpi_communicator);
+    force_scale = stiffness * diameter;
+    AssertThrow(std::isfinite(force_scale) && force_scale > 0,
+                ExcMessage(
+                  "The force scale of the problem, the largest diagonal "
+                  "entry of the Jacobian in the reference configuration (" +
+                  format_number(stiffness, 3) +
+                  ") times the largest cell diameter (" +
+                  format_number(diameter, 3) +
+                  "), is not a positive finite number: the mesh size or "
+                  "the material parameters are outside what double "
+                  "precision can solve, or the material has no stiffness."));
     reference_volumes = assembler.cavity_volumes();
     cavity_area.clear();
     for (unsigned int k = 0; k < reference_volumes.size(); ++k)

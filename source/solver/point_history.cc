@@ -17,8 +17,15 @@ namespace sarcomere
     const auto &quadrature    = discretisation.quadrature;
     const auto &law           = *scene.active_law;
 
-    const FibreField fibres(scene.fibres, triangulation, scene.mesh.ellipsoid);
-    const SheetField sheets(scene.fibres, triangulation, scene.mesh.ellipsoid);
+    transmural = scene.fibres.transmural_coordinate(triangulation);
+    const FibreField fibres(scene.fibres,
+                            triangulation,
+                            scene.mesh.ellipsoid,
+                            transmural);
+    const SheetField sheets(scene.fibres,
+                            triangulation,
+                            scene.mesh.ellipsoid,
+                            transmural);
     FEValues<3>      linear_values(*discretisation.mapping,
                               *discretisation.linear_fe,
                               quadrature,

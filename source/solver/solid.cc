@@ -242,11 +242,13 @@ namespace sarcomere
     StepControl  step_control(scene.time);
     unsigned int step     = 0;
     unsigned int n_newton = 0;
+    // What a checkpoint records of the scene, and a resume compares.
+    const auto fingerprint = scene_fingerprint(scene.entries);
     if (resume)
       {
         const Checkpoint  c = directory.read_checkpoint();
         const std::string difference =
-          fingerprint_difference(c.scene, scene_fingerprint(scene.entries));
+          fingerprint_difference(c.scene, fingerprint);
         AssertThrow(difference.empty(),
                     ExcMessage("--resume: the checkpoint in " +
                                scene.output.directory +
@@ -325,7 +327,7 @@ namespace sarcomere
             save(c.state);
             step_control.save(c.state);
             c.state["run/newton iterations"] = {double(n_newton)};
-            c.scene                          = scene_fingerprint(scene.entries);
+            c.scene                          = fingerprint;
             directory.write_checkpoint(c);
           }
       }

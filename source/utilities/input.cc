@@ -52,6 +52,28 @@ namespace sarcomere
     return result;
   }
 
+  void
+  check_boundary_id(const Triangulation<3>  &triangulation,
+                    const types::boundary_id id,
+                    const std::string       &entry)
+  {
+    const auto ids = triangulation.get_boundary_ids();
+    if (std::find(ids.begin(), ids.end(), id) != ids.end())
+      return;
+    AssertThrow(false,
+                ExcMessage(entry + " names boundary id " + std::to_string(id) +
+                           ", which the mesh does not have (it has " +
+                           format_ids(ids) + ")."));
+  }
+
+  std::string
+  format_number(const double x, const unsigned int digits)
+  {
+    std::ostringstream text;
+    text << std::setprecision(digits) << x;
+    return text.str();
+  }
+
   std::string
   format_point(const Point<3> &p)
   {

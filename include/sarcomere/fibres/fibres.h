@@ -65,13 +65,16 @@ namespace sarcomere
   class FibreField
   {
   public:
-    // `ellipsoid` defines the transmural coordinate of the helix rule. A
-    // Direction expression that is not finite at a vertex, and a zero
-    // vector of a per-cell file, are errors naming the entry or file and
-    // the vertex or cell.
-    FibreField(const FibreParameters    &parameters,
-               const Triangulation<3>   &triangulation,
-               const TruncatedEllipsoid &ellipsoid);
+    // `ellipsoid` defines the transmural coordinate of the helix rule;
+    // `transmural` is d at the vertices for the prolate helix rule
+    // (FibreParameters::transmural_coordinate(), computed once by the caller
+    // for the fibres and the sheets). A Direction expression that is not
+    // finite at a vertex, and a zero vector of a per-cell file, are errors
+    // naming the entry or file and the vertex or cell.
+    FibreField(const FibreParameters     &parameters,
+               const Triangulation<3>    &triangulation,
+               const TruncatedEllipsoid  &ellipsoid,
+               const std::vector<double> &transmural);
 
     // Unit fibres at the quadrature points of `cell`. `linear_values` holds
     // the values of the linear Lagrange element (Q1 or P1) on this cell at
@@ -105,9 +108,11 @@ namespace sarcomere
   class SheetField
   {
   public:
-    SheetField(const FibreParameters    &parameters,
-               const Triangulation<3>   &triangulation,
-               const TruncatedEllipsoid &ellipsoid);
+    // `transmural` as for FibreField.
+    SheetField(const FibreParameters     &parameters,
+               const Triangulation<3>    &triangulation,
+               const TruncatedEllipsoid  &ellipsoid,
+               const std::vector<double> &transmural);
 
     // Unit sheets orthogonal to the unit `fibres` at the quadrature points
     // of `cell` (`linear_values` as for FibreField). A sheet of zero length,

@@ -25,6 +25,15 @@ namespace sarcomere
     exact          // Lagrange multiplier p: Psi + p (J - 1), mixed u-p elements
   };
 
+  // Whether `i` has a pressure field (mixed u-p elements): exact and the
+  // mixed penalty.
+  inline bool
+  has_pressure_field(const Incompressibility i)
+  {
+    return i == Incompressibility::exact ||
+           i == Incompressibility::mixed_penalty;
+  }
+
   struct Material
   {
     std::string                 law_name;

@@ -52,6 +52,14 @@ namespace sarcomere
       return owned_points;
     }
 
+    // The transmural coordinate d at the vertices of the prolate helix rule
+    // (empty if the fibres and sheets do not use it), as setup() computed it.
+    const std::vector<double> &
+    transmural_coordinate() const
+    {
+      return transmural;
+    }
+
     // The committed state and sigma1D of every point, under the name
     // "quadrature points".
     void
@@ -65,6 +73,7 @@ namespace sarcomere
     std::vector<PointHistory *> points; // by active cell index, or null
     std::vector<PointHistory *> owned_points;
     unsigned int                n_points_per_cell = 0;
+    std::vector<double>         transmural;
   };
 } // namespace sarcomere
 

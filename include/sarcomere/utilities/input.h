@@ -73,6 +73,29 @@ namespace sarcomere
   std::set<types::boundary_id>
   boundary_id_list(const ParameterHandler &prm, const std::string &entry);
 
+  // "a, b, c" of a set or list of ids, for messages.
+  template <typename Ids>
+  std::string
+  format_ids(const Ids &ids)
+  {
+    std::string text;
+    for (const auto id : ids)
+      text += (text.empty() ? "" : ", ") + std::to_string(id);
+    return text;
+  }
+
+  // Throws unless `id` is a boundary id of `triangulation`: "`entry` names
+  // boundary id N, which the mesh does not have (it has a, b, c)." (`entry`
+  // the full entry name, e.g. "Boundary conditions/Pressure boundary ids").
+  void
+  check_boundary_id(const Triangulation<3>  &triangulation,
+                    const types::boundary_id id,
+                    const std::string       &entry);
+
+  // x with `digits` significant digits, for messages.
+  std::string
+  format_number(const double x, const unsigned int digits = 6);
+
   // "(x, y, z)" with 6 significant digits, for messages.
   std::string
   format_point(const Point<3> &p);
