@@ -7,7 +7,7 @@
 //   (energy_balance.h) to the time-discretisation error (2e-3 of the active
 //   work with adaptive steps of Error tolerance 1e-2; 4e-4 and 1.1e-3
 //   measured), and a positive stroke work;
-// - the beat summary of the run.
+// - the beat summary of the run, and its copy in summary.txt.
 // The same ventricle in the closed loop of Regazzoni et al. 2022
 // (doc/circulation.md; the right ventricle and the atria elastances), where
 // the valves are diodes: the same phase sequence, no step with the mitral
@@ -191,7 +191,13 @@ end
             << (std::abs(residual) < 2e-3 * W_active ? "< 2e-3: yes" : "NO")
             << std::endl;
 
-    // The run's beat summary.
+    // The run's beat summary, also in the results folder.
+    const std::string file = read_file("run/summary.txt");
+    deallog << "run/summary.txt holds the printed summary: "
+            << (!file.empty() && screen.find(file) != std::string::npos ?
+                  "yes" :
+                  "NO")
+            << std::endl;
     std::istringstream lines(screen);
     bool               summary = false;
     for (std::string line; std::getline(lines, line);)

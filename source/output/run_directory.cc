@@ -28,7 +28,8 @@ namespace sarcomere
   {
     const auto written = [](const std::string &file) {
       return file == "statistics.csv" || file == "statistics_columns.csv" ||
-             file == "parameters.prm" || file == "solution.pvd" ||
+             file == "parameters.prm" || file == "summary.txt" ||
+             file == "solution.pvd" ||
              (starts_with(file, "solution-") &&
               (ends_with(file, ".vtu") || ends_with(file, ".pvtu"))) ||
              (starts_with(file, "checkpoint-") && ends_with(file, ".bin"));

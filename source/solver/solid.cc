@@ -9,6 +9,7 @@
 #include <sarcomere/solver/initial_state.h>
 #include <sarcomere/solver/solid.h>
 #include <sarcomere/utilities/input.h>
+#include <sarcomere/utilities/output_file.h>
 
 #include <iomanip>
 #include <sstream>
@@ -453,6 +454,10 @@ namespace sarcomere
               << " repeated for their error, " << step_control.event_retries()
               << " shortened for a valve event\n";
     pcout << summary.str();
+    // The same words in the results folder (doc/output.md).
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      write_file_atomically(directory.path("summary.txt"),
+                            [&](std::ostream &out) { out << summary.str(); });
     if (scene.output.print_timing && !quiet_run)
       pcout << "  wall time " << std::setprecision(3) << wall_clock.wall_time()
             << " s" << std::endl;
