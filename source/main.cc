@@ -225,14 +225,9 @@ main(int argc, char **argv)
         require_regular_file(scene.mesh.file_name, "Mesh/File name");
       // The files this run reads, and what each one is.
       std::vector<std::pair<std::string, std::string>> inputs = {
-        {scene_files[0], "the scene file"},
-        {scene.mesh.file_name, "the mesh file (Mesh/File name)"},
-        {scene.fibres.file, "the fibre file (Fibres/File name)"},
-        {scene.fibres.sheet_file, "the sheet file (Fibres/Sheet file name)"},
-        {scene.activation.depolarization_time_file,
-         "the file of Activation/Depolarization time file"},
-        {scene.activation.action_potential_duration_file,
-         "the file of Activation/Action potential duration file"}};
+        {scene_files[0], "the scene file"}};
+      for (const auto &[what, path] : scene.data_files())
+        inputs.emplace_back(path, what);
       for (std::size_t i = 1; i < scene_files.size(); ++i)
         inputs.emplace_back(scene_files[i], "a file the scene includes");
       if (write_mesh)

@@ -182,6 +182,30 @@ namespace sarcomere
     }
   } // namespace
 
+  std::vector<std::pair<std::string, std::string>>
+  Scene::data_files() const
+  {
+    const bool mesh_file = mesh.type == "file" || mesh.type == "gmsh";
+    const std::vector<std::pair<std::string, std::string>> all = {
+      {"the mesh file (Mesh/File name)", mesh_file ? mesh.file_name : ""},
+      {"the fibre file (Fibres/File name)", fibres.file},
+      {"the sheet file (Fibres/Sheet file name)", fibres.sheet_file},
+      {"the file of Activation/Depolarization time file",
+       activation.depolarization_time_file},
+      {"the file of Activation/Action potential duration file",
+       activation.action_potential_duration_file},
+      {"the pressure time series (Boundary conditions/Pressure file)",
+       boundary_conditions.pressure_source ==
+           BoundaryConditionParameters::PressureSource::time_series ?
+         boundary_conditions.pressure_file :
+         ""}};
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const auto &[what, path] : all)
+      if (!path.empty())
+        files.emplace_back(what, path);
+    return files;
+  }
+
   void
   Scene::read(const std::string              &file,
               const std::vector<std::string> &overrides)

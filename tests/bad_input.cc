@@ -20,8 +20,8 @@ namespace
     "subsection Output\n  set Directory = results\n  set Print timing = false\nend\n";
 
   // With `errors_only`, of the output only the lines with "error:", and
-  // without the last residual (the Newton history of a diverging run depends
-  // on round-off).
+  // without the last residual and KINSOL's reason (the Newton history of a
+  // diverging run depends on round-off).
   void
   run_case(const std::string &name,
            const std::string &scene,
@@ -43,9 +43,12 @@ namespace
         output.clear();
         for (std::string line; std::getline(lines, line);)
           if (line.find("error:") != std::string::npos)
-            output += std::regex_replace(line,
-                                         std::regex("last residual [^;]*"),
-                                         "last residual R") +
+            output += std::regex_replace(
+                        std::regex_replace(line,
+                                           std::regex("last residual [^;]*"),
+                                           "last residual R"),
+                        std::regex("KINSOL: [^.]*\\."),
+                        "KINSOL: (its reason).") +
                       "\n";
       }
     deallog << name << ": exit status " << status << std::endl << output;
@@ -211,6 +214,19 @@ main()
     good_scene,
     "--set \"Boundary conditions/Pressure=50*t\" --set Output/Directory=results_inverting",
     true);
+  // Nothing holds the body, or not in every direction: refused before the
+  // results of the earlier run (in results/) are replaced.
+  run_case("no support at all",
+           good_scene,
+           "--set \"Boundary conditions/Dirichlet=\"");
+  run_case("a support in x only",
+           good_scene,
+           "--set \"Boundary conditions/Dirichlet=0: x\"");
+  // A box of 20 x 10 x 10 micrometres: its forces are below the default
+  // stopping tolerance, which would take the unloaded state as converged.
+  run_case("a stopping tolerance above the forces of the scene",
+           good_scene,
+           "--set \"Mesh/Upper corner=2e-5, 1e-5, 1e-5\"");
   run_case("unknown override", good_scene, "--set Mesh/Colour=red");
   run_case("misspelt override", good_scene, "--set \"Time/Timestep=0.1\"");
   // A known entry (spaces around the slash) with a bad value: no hint.

@@ -9,13 +9,14 @@
 #include <sarcomere/io/field_file.h>
 #include <sarcomere/utilities/input.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 #include <sstream>
 #include <vector>
 
+#include "guard_files.h"
 #include "tests.h"
-#include <hdf5.h>
 #include <sys/stat.h>
 
 namespace
@@ -67,176 +68,6 @@ namespace
   {
     write_file("case.prm", scene);
     return run(name, "case.prm " + extra);
-  }
-
-  // A VTU of `points` and `cells` (VTK type, point indices) with the cell
-  // data boundary_id (-1 on volume cells) and the point data `fibres` if
-  // given.
-  struct Cell
-  {
-    std::string               type;
-    std::vector<unsigned int> points;
-    int                       boundary_id = -1;
-  };
-
-  std::string
-  vtu(const std::vector<std::array<double, 3>> &points,
-      const std::vector<Cell>                  &cells,
-      const std::vector<std::array<double, 3>> &fibres = {})
-  {
-    std::ostringstream out;
-    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\">\n"
-        << "<UnstructuredGrid><Piece NumberOfPoints=\"" << points.size()
-        << "\" NumberOfCells=\"" << cells.size() << "\">\n"
-        << "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-           "format=\"ascii\">\n";
-    for (const auto &p : points)
-      out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-    out << "</DataArray></Points>\n<Cells>\n<DataArray type=\"Int64\" "
-           "Name=\"connectivity\" format=\"ascii\">\n";
-    std::string offsets, types, ids;
-    std::size_t offset = 0;
-    for (const Cell &c : cells)
-      {
-        for (const unsigned int p : c.points)
-          out << p << ' ';
-        out << '\n';
-        offset += c.points.size();
-        offsets += std::to_string(offset) + ' ';
-        types += c.type + ' ';
-        ids += std::to_string(c.boundary_id) + ' ';
-      }
-    out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
-           "format=\"ascii\">"
-        << offsets
-        << "</DataArray>\n<DataArray type=\"Float64\" Name=\"types\" "
-           "format=\"ascii\">"
-        << types << "</DataArray>\n</Cells>\n<CellData><DataArray "
-        << "type=\"Int32\" Name=\"boundary_id\" format=\"ascii\">" << ids
-        << "</DataArray></CellData>\n";
-    if (!fibres.empty())
-      {
-        out << "<PointData><DataArray type=\"Float64\" Name=\"fibres\" "
-               "NumberOfComponents=\"3\" format=\"ascii\">\n";
-        for (const auto &f : fibres)
-          out << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
-        out << "</DataArray></PointData>\n";
-      }
-    out << "</Piece></UnstructuredGrid></VTKFile>\n";
-    return out.str();
-  }
-
-  // The box of good_scene, [0, 1]^3 as two hexahedra, with its boundary
-  // faces and their ids (those of the generated box: 2d on x_d = 0, 2d + 1
-  // on x_d = 1). With `loose`, each hexahedron has points of its own
-  // (coincident with those of the other). Sets box_points.
-  std::vector<std::array<double, 3>> box_points;
-  std::vector<Cell>
-  box_cells(const bool loose, const std::string &second_type = "12")
-  {
-    box_points.clear();
-    const auto point = [&](const std::array<double, 3> &x) -> unsigned int {
-      if (!loose)
-        for (unsigned int p = 0; p < box_points.size(); ++p)
-          if (box_points[p] == x)
-            return p;
-      box_points.push_back(x);
-      return box_points.size() - 1;
-    };
-    const unsigned int faces[6][4] = {{0, 3, 7, 4},
-                                      {1, 2, 6, 5},
-                                      {0, 1, 5, 4},
-                                      {3, 2, 6, 7},
-                                      {0, 1, 2, 3},
-                                      {4, 5, 6, 7}};
-    std::vector<Cell>  cells;
-    for (unsigned int h = 0; h < 2; ++h)
-      {
-        std::vector<unsigned int> v;
-        for (unsigned int k = 0; k < 2; ++k)
-          for (const auto &[i, j] :
-               {std::pair<unsigned int, unsigned int>{0, 0},
-                {1, 0},
-                {1, 1},
-                {0, 1}})
-            v.push_back(point({{0.5 * (h + i), double(j), double(k)}}));
-        cells.push_back({h == 0 ? "12" : second_type, v});
-        for (unsigned int f = 0; f < 6; ++f)
-          {
-            const unsigned int d        = f / 2;
-            const double       x        = box_points[v[faces[f][0]]][d];
-            bool               boundary = x == 0 || x == 1;
-            for (const unsigned int corner : faces[f])
-              boundary = boundary && box_points[v[corner]][d] == x;
-            if (boundary)
-              cells.push_back({"9",
-                               {v[faces[f][0]],
-                                v[faces[f][1]],
-                                v[faces[f][2]],
-                                v[faces[f][3]]},
-                               int(2 * d + (x == 1))});
-          }
-      }
-    return cells;
-  }
-
-  const std::string mesh_file = "--set Mesh/Type=file --set \"Mesh/File name=";
-
-  // An XDMF mesh of `points` (Dimensions `geometry`, inline XML or the HDF5
-  // dataset `h5`) and hexahedra `topology` (8 numbers per cell).
-  std::string
-  xdmf(const std::string &geometry_dimensions,
-       const std::string &geometry,
-       const std::string &topology_dimensions,
-       const std::string &topology,
-       const bool         hdf5 = false)
-  {
-    return "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\"><Domain>\n"
-           "<Grid Name=\"mesh\"><Topology TopologyType=\"Hexahedron\">"
-           "<DataItem Dimensions=\"" +
-           topology_dimensions + "\" Format=\"XML\">" + topology +
-           "</DataItem></Topology>\n<Geometry GeometryType=\"XYZ\">"
-           "<DataItem Dimensions=\"" +
-           geometry_dimensions + "\" Format=\"" + (hdf5 ? "HDF" : "XML") +
-           "\">" + geometry +
-           "</DataItem></Geometry>\n</Grid></Domain></Xdmf>\n";
-  }
-
-  // Writes the numbers `values` of shape `dims` to the dataset `name` of
-  // the new HDF5 file `file`.
-  void
-  write_h5(const std::string          &file,
-           const std::string          &name,
-           const std::vector<hsize_t> &dims,
-           const std::vector<double>  &values)
-  {
-    const hid_t h5 =
-      H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    const hid_t space = H5Screate_simple(dims.size(), dims.data(), nullptr);
-    const hid_t data  = H5Dcreate2(h5,
-                                  name.c_str(),
-                                  H5T_NATIVE_DOUBLE,
-                                  space,
-                                  H5P_DEFAULT,
-                                  H5P_DEFAULT,
-                                  H5P_DEFAULT);
-    H5Dwrite(
-      data, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
-    H5Dclose(data);
-    H5Sclose(space);
-    H5Fclose(h5);
-  }
-
-  // A deep nest of `open` ... `close`.
-  std::string
-  nest(const std::string &open, const std::string &close, const unsigned n)
-  {
-    std::string text;
-    for (unsigned int i = 0; i < n; ++i)
-      text += open;
-    for (unsigned int i = 0; i < n; ++i)
-      text += close;
-    return text;
   }
 } // namespace
 
@@ -304,6 +135,20 @@ main()
     run("XML scene nested 200,000 deep", "deep.xml");
     write_file("deep.json", nest("{\"a\": [", "]}", 200000));
     run("JSON scene nested 200,000 deep", "deep.json");
+    // The parser ends a '<!' node that is no DOCTYPE at its first '>'; a
+    // scan that looked for a bracket there did not see the nest.
+    std::string hidden = vtu({}, {});
+    hidden.insert(hidden.find("<Points>"),
+                  "<!x [>" + nest("<a>", "</a>", 200000).insert(600000, "]>"));
+    write_file("hidden.vtu", hidden);
+    run_case("VTU mesh nested 200,000 deep after '<!x [>'",
+             good_scene,
+             mesh_file + "hidden.vtu\"");
+    write_file("hidden.xml",
+               "<?xml version=\"1.0\"?>\n<ParameterHandler><!x [>" +
+                 nest("<Mesh>", "</Mesh>", 200000).insert(1200000, "]>") +
+                 "</ParameterHandler>\n");
+    run("XML scene nested 200,000 deep after '<!x [>'", "hidden.xml");
   }
 
   // Scenes that include files.
@@ -317,6 +162,11 @@ main()
              good_scene + "include a_folder\n");
     run_case("a scene that includes /dev/zero",
              good_scene + "include /dev/zero\n");
+    for (unsigned int k = 0; k < 100; ++k)
+      write_file("chain" + std::to_string(k) + ".prm",
+                 "include chain" + std::to_string(k + 1) + ".prm\n");
+    write_file("chain100.prm", good_scene);
+    run("a chain of 100 includes", "chain0.prm");
     run_case("a scene that includes a missing file",
              good_scene + "subsection Mesh\n  include no_such.prm\nend\n");
     write_file("time.prm", "subsection Time\n  set End time = 0.5\nend\n");
@@ -434,6 +284,83 @@ main()
                                "name=fibres_agree.vtu\"",
                              ignored)
             << std::endl;
+    {
+      // A third hexahedron apart from the box: nothing holds it.
+      auto                      cells = box_cells(false);
+      std::vector<unsigned int> apart;
+      for (unsigned int p = 0; p < 8; ++p)
+        {
+          auto x = box_points[cells[0].points[p]];
+          x[0] += 3;
+          box_points.push_back(x);
+          apart.push_back(box_points.size() - 1);
+        }
+      cells.push_back({"12", apart});
+      // Its faces carry an id the scene does not name (unlisted, they
+      // would take id 0, which Dirichlet = 0: xyz holds).
+      for (const auto &face :
+           std::vector<std::array<unsigned int, 4>>{{0, 1, 2, 3},
+                                                    {4, 5, 6, 7},
+                                                    {0, 1, 5, 4},
+                                                    {1, 2, 6, 5},
+                                                    {2, 3, 7, 6},
+                                                    {3, 0, 4, 7}})
+        cells.push_back(
+          {"9",
+           {apart[face[0]], apart[face[1]], apart[face[2]], apart[face[3]]},
+           6});
+      write_mesh("apart.vtu", cells);
+      run_case("a part of the mesh that nothing holds",
+               good_scene,
+               mesh_file + "apart.vtu\"");
+    }
+    {
+      auto       cells = box_cells(false);
+      const auto face  = std::find_if(cells.begin(), cells.end(), [](auto &c) {
+        return c.type == "9";
+      });
+      cells.push_back(*face);
+      cells.back().boundary_id = face->boundary_id + 5;
+      write_mesh("two_ids.vtu", cells);
+      run_case("a face listed twice with two boundary ids",
+               good_scene,
+               mesh_file + "two_ids.vtu\"");
+    }
+    {
+      // The second hexahedron listed top first: mirrored, as the Gmsh
+      // reader reorients it, so does the VTU reader.
+      auto  cells  = box_cells(false);
+      auto &points = cells[1].points;
+      std::rotate(points.begin(), points.begin() + 4, points.end());
+      write_mesh("mirrored.vtu", cells);
+      std::filesystem::remove_all("results_vtu");
+      deallog << "a mirrored hexahedron: exit status "
+              << run_sarcomere("case_good.prm " + runs + mesh_file +
+                                 "mirrored.vtu\"",
+                               ignored)
+              << ", the results of the box: "
+              << (read_file("results_vtu/statistics.csv") == connected ? "yes" :
+                                                                         "NO")
+              << std::endl;
+    }
+    {
+      // A checkpoint records a digest of the mesh file: changed in place,
+      // the file makes another scene.
+      write_mesh("resumed.vtu", box_cells(false));
+      const std::string resumed = "case_good.prm --set Output/Directory="
+                                  "results_resumed --set \"Output/Checkpoint "
+                                  "interval=1\" " +
+                                  mesh_file + "resumed.vtu\"";
+      std::filesystem::remove_all("results_resumed");
+      run_sarcomere(resumed, ignored);
+      const auto cells  = box_cells(false);
+      auto       longer = box_points;
+      for (auto &x : longer)
+        x[0] *= 2;
+      write_file("resumed.vtu", vtu(longer, cells));
+      run("resume after the mesh file changed",
+          resumed + " --resume --set \"Time/End time=2\"");
+    }
     write_file("huge.vtu",
                std::regex_replace(vtu(box_points, box_cells(false)),
                                   std::regex("NumberOfPoints=\"[0-9]+\""),

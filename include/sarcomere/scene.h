@@ -60,6 +60,12 @@ namespace sarcomere
     void
     read(const std::string &file, const std::vector<std::string> &overrides);
 
+    // The data files the run reads besides the scene (mesh, fibres, sheets,
+    // Td, APD, pressure time series), as (what it is, path): the inputs a
+    // run must not overwrite and a checkpoint fingerprints.
+    std::vector<std::pair<std::string, std::string>>
+    data_files() const;
+
     // The folder of the scene file: relative paths in it resolve against it.
     std::string directory;
 

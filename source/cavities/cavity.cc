@@ -3,6 +3,7 @@
 #include <sarcomere/boundary_conditions/boundary_conditions.h>
 #include <sarcomere/cavities/cavity.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -129,8 +130,18 @@ namespace sarcomere
                   FullMatrix<double>              *hessian,
                   const double                     hessian_factor)
   {
-    const unsigned int n_dofs = component.size();
-    double             volume = 0;
+    const bool with_hessian = hessian != nullptr && hessian_factor != 0;
+    // The shape functions of the displacement, and per point their values,
+    // gradients, grad N_i x N and DT[e_c (x) grad N_i] for c = 0, 1, 2.
+    std::vector<unsigned int> dofs;
+    for (unsigned int i = 0; i < component.size(); ++i)
+      if (component[i] < 3)
+        dofs.push_back(i);
+    const std::size_t         n = dofs.size();
+    std::vector<double>       N_i(with_hessian ? n : 0);
+    std::vector<Tensor<1, 3>> grad_i(N_i.size()), grad_i_x_N(N_i.size()),
+      DT_grad_i(N_i.size());
+    double volume = 0;
     for (unsigned int q = 0; q < fe_face_values.n_quadrature_points; ++q)
       {
         const Tensor<2, 3>  F = unit_symmetric_tensor<3>() + grad_u[q];
@@ -142,46 +153,55 @@ namespace sarcomere
         const double       JxW = fe_face_values.JxW(q);
         volume -= x * T.traction * JxW / 3.;
         if (gradient)
-          for (unsigned int i = 0; i < n_dofs; ++i)
-            {
-              const unsigned int c_i = component[i];
-              if (c_i >= 3)
-                continue;
-              // x . DT[e_ci (x) grad N_i] = (sum_a x_a dT_a/dF_ci.) . grad N_i
-              Tensor<1, 3> x_dT;
-              for (unsigned int a = 0; a < 3; ++a)
-                x_dT += x[a] * T.dtraction_dF[a][c_i];
-              (*gradient)(i) -=
-                (T.traction[c_i] * fe_face_values.shape_value(i, q) +
-                 x_dT * fe_face_values.shape_grad(i, q)) *
-                JxW / 3.;
-            }
-        if (!hessian || hessian_factor == 0)
-          continue;
-        for (unsigned int i = 0; i < n_dofs; ++i)
           {
-            const unsigned int c_i = component[i];
-            if (c_i >= 3)
-              continue;
-            const Tensor<1, 3> &grad_i = fe_face_values.shape_grad(i, q);
-            const double        N_i    = fe_face_values.shape_value(i, q);
-            for (unsigned int j = 0; j < n_dofs; ++j)
+            // x . DT[e_c (x) grad N_i] = (sum_a x_a dT_a/dF_c.) . grad N_i
+            std::array<Tensor<1, 3>, 3> x_dT;
+            for (unsigned int c = 0; c < 3; ++c)
+              for (unsigned int a = 0; a < 3; ++a)
+                x_dT[c] += x[a] * T.dtraction_dF[a][c];
+            for (const unsigned int i : dofs)
               {
-                const unsigned int c_j = component[j];
-                if (c_j >= 3)
-                  continue;
-                const Tensor<1, 3> &grad_j = fe_face_values.shape_grad(j, q);
-                const double        N_j    = fe_face_values.shape_value(j, q);
-                // x . (e_ci x e_cj) = epsilon_{a ci cj} x_a
-                const unsigned int a = 3 - c_i - c_j;
-                const double       x_cross =
-                  c_i == c_j ? 0. : ((c_j == (c_i + 1) % 3) ? 1. : -1.) * x[a];
-                const double d2V =
-                  -((T.dtraction_dF[c_i][c_j] * grad_j) * N_i +
-                    (T.dtraction_dF[c_j][c_i] * grad_i) * N_j +
-                    x_cross * (N * cross_product_3d(grad_i, grad_j))) *
+                const unsigned int c_i = component[i];
+                (*gradient)(i) -=
+                  (T.traction[c_i] * fe_face_values.shape_value(i, q) +
+                   x_dT[c_i] * fe_face_values.shape_grad(i, q)) *
                   JxW / 3.;
-                (*hessian)(i, j) += hessian_factor * d2V;
+              }
+          }
+        if (!with_hessian)
+          continue;
+        for (std::size_t a = 0; a < n; ++a)
+          {
+            const unsigned int i = dofs[a];
+            N_i[a]               = fe_face_values.shape_value(i, q);
+            grad_i[a]            = fe_face_values.shape_grad(i, q);
+            grad_i_x_N[a]        = cross_product_3d(grad_i[a], N);
+            for (unsigned int c = 0; c < 3; ++c)
+              DT_grad_i[a][c] = T.dtraction_dF[c][component[i]] * grad_i[a];
+          }
+        // d2V/du_i du_j is symmetric: the upper triangle, added to both.
+        const double scale = -hessian_factor * JxW / 3.;
+        for (std::size_t a = 0; a < n; ++a)
+          {
+            const unsigned int i   = dofs[a];
+            const unsigned int c_i = component[i];
+            for (std::size_t b = a; b < n; ++b)
+              {
+                const unsigned int j   = dofs[b];
+                const unsigned int c_j = component[j];
+                // x . (e_ci x e_cj) = epsilon_{k ci cj} x_k, and
+                // N . (grad N_i x grad N_j) = grad N_i . (grad N_j x N)
+                const double x_cross =
+                  c_i == c_j ?
+                    0. :
+                    ((c_j == (c_i + 1) % 3) ? 1. : -1.) * x[3 - c_i - c_j];
+                const double d2V =
+                  (DT_grad_i[b][c_i] * N_i[a] + DT_grad_i[a][c_j] * N_i[b] +
+                   x_cross * (grad_i[a] * grad_i_x_N[b])) *
+                  scale;
+                (*hessian)(i, j) += d2V;
+                if (j != i)
+                  (*hessian)(j, i) += d2V;
               }
           }
       }

@@ -12,8 +12,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 namespace sarcomere
 {
@@ -138,6 +140,7 @@ namespace sarcomere
     const std::vector<unsigned int> neighbours = boundary_ids != nullptr ?
                                                    volume_cells_at_faces(file) :
                                                    std::vector<unsigned int>();
+    std::map<std::vector<unsigned int>, std::size_t> tagged_faces;
     for (std::size_t c = 0; c < file.cells.size(); ++c)
       {
         const auto        &points  = file.cells[c];
@@ -182,7 +185,27 @@ namespace sarcomere
                 "mesh; only boundary faces take boundary "
                 "ids."));
             const unsigned int n = file.cell_types[c] == 9 ? 4 : 3;
-            CellData<2>        face(n);
+            // A face listed twice must carry one id.
+            std::vector<unsigned int> corners(points.begin(),
+                                              points.begin() + n);
+            std::sort(corners.begin(), corners.end());
+            const auto [listed, is_new] = tagged_faces.emplace(corners, c);
+            AssertThrow(
+              is_new ||
+                boundary_ids->values[listed->second] == boundary_ids->values[c],
+              ExcMessage(
+                named + ": " + file.cell_name(listed->second) + " and " +
+                file.cell_name(c) +
+                " are the same face with the boundary ids " +
+                std::to_string(
+                  static_cast<int>(boundary_ids->values[listed->second])) +
+                " and " +
+                std::to_string(static_cast<int>(boundary_ids->values[c])) +
+                " (Mesh/Boundary id array '" + parameters.boundary_id_array +
+                "'): a face takes one boundary id."));
+            if (!is_new)
+              continue;
+            CellData<2> face(n);
             for (unsigned int v = 0; v < n; ++v)
               face.vertices[v] = points[n == 4 ? quad[v] : v];
             face.boundary_id =
@@ -199,7 +222,18 @@ namespace sarcomere
     std::vector<Point<3>> vertices = file.points;
     GridTools::delete_unused_vertices(vertices, cells, faces);
     if (hexahedra)
-      GridTools::consistently_order_cells(cells);
+      {
+        // A cell listed in mirrored order (negative volume) is reoriented,
+        // as deal.II's Gmsh reader does (and as tetrahedra above); a
+        // twisted one stays for the cell check to refuse (doc/inputs.md).
+        try
+          {
+            GridTools::invert_all_negative_measure_cells(vertices, cells);
+          }
+        catch (const ExceptionBase &)
+          {}
+        GridTools::consistently_order_cells(cells);
+      }
     try
       {
         triangulation.create_triangulation(vertices, cells, faces);

@@ -3,12 +3,17 @@
 #include <deal.II/base/utilities.h>
 
 #include <sarcomere/output/checkpoint.h>
+#include <sarcomere/utilities/input_files.h>
 #include <sarcomere/utilities/output_file.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <regex>
 #include <set>
+#include <sstream>
+#include <vector>
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -27,13 +32,71 @@ namespace sarcomere
     const std::string end_mark = "sarcomere checkpoint end";
   } // namespace
 
+  namespace
+  {
+    struct FNV1a
+    {
+      std::uint64_t hash = 14695981039346656037ull;
+      void
+      add(const void *data, const std::size_t size)
+      {
+        const auto *bytes = static_cast<const unsigned char *>(data);
+        for (std::size_t i = 0; i < size; ++i)
+          hash = (hash ^ bytes[i]) * 1099511628211ull;
+      }
+      void
+      add(const std::string &s)
+      {
+        const std::size_t size = s.size();
+        add(&size, sizeof(size));
+        add(s.data(), size);
+      }
+      void
+      add(const double x)
+      {
+        add(&x, sizeof(x));
+      }
+    };
+  } // namespace
+
   std::map<std::string, std::string>
-  scene_fingerprint(const std::map<std::string, std::string> &entries)
+  scene_fingerprint(
+    const std::map<std::string, std::string>               &entries,
+    const std::vector<std::pair<std::string, std::string>> &data_files)
   {
     std::map<std::string, std::string> result;
     for (const auto &[name, value] : entries)
       if (name.rfind("Output/", 0) != 0 && name != "Time/End time")
         result[name] = value;
+    for (const auto &[what, path] : data_files)
+      {
+        std::vector<std::string> files = {path};
+        const std::string        text  = read_text(path);
+        if (std::filesystem::path(path).extension() == ".xdmf")
+          {
+            // Heavy data "name.h5:/dataset", relative to the XDMF file.
+            const std::regex heavy(R"(([^\s<>"]+\.h5):)");
+            const auto       folder = std::filesystem::path(path).parent_path();
+            std::set<std::string> seen;
+            for (auto m = std::sregex_iterator(text.begin(), text.end(), heavy);
+                 m != std::sregex_iterator();
+                 ++m)
+              if (seen.insert((*m)[1]).second)
+                files.push_back((folder / (*m)[1].str()).string());
+          }
+        std::string digest;
+        for (const std::string &file : files)
+          {
+            FNV1a             hash;
+            const std::string contents = file == path ? text : read_text(file);
+            hash.add(contents);
+            std::ostringstream out;
+            out << std::hex << hash.hash << " (" << std::dec << contents.size()
+                << " bytes)";
+            digest += (digest.empty() ? "" : ", ") + out.str();
+          }
+        result["contents of " + what] = digest;
+      }
     return result;
   }
 
@@ -69,32 +132,6 @@ namespace sarcomere
     return result;
   }
 
-  namespace
-  {
-    struct FNV1a
-    {
-      std::uint64_t hash = 14695981039346656037ull;
-      void
-      add(const void *data, const std::size_t size)
-      {
-        const auto *bytes = static_cast<const unsigned char *>(data);
-        for (std::size_t i = 0; i < size; ++i)
-          hash = (hash ^ bytes[i]) * 1099511628211ull;
-      }
-      void
-      add(const std::string &s)
-      {
-        const std::size_t size = s.size();
-        add(&size, sizeof(size));
-        add(s.data(), size);
-      }
-      void
-      add(const double x)
-      {
-        add(&x, sizeof(x));
-      }
-    };
-  } // namespace
 
   std::uint64_t
   checkpoint_checksum(const Checkpoint &c)
@@ -190,7 +227,19 @@ namespace sarcomere
               mark == end_mark &&
               checkpoint.checksum == checkpoint_checksum(checkpoint);
             if (whole && checkpoint.step <= max_step)
-              return checkpoint;
+              {
+                // Newer ones that are torn or were changed are passed over,
+                // but not in silence.
+                if (!problems.empty())
+                  std::cerr << "sarcomere: warning: --resume: the "
+                               "checkpoints" +
+                                 problems +
+                                 " are unreadable (torn, or changed after "
+                                 "they were written); resuming from " +
+                                 *file + "."
+                            << std::endl;
+                return checkpoint;
+              }
             if (whole)
               continue;
           }

@@ -242,11 +242,10 @@ namespace sarcomere
                       fe_values.shape_value(j, q) * weight;
           }
 
-        scratch.cell_tangent.add(
-          fe_values, q, response, JxW, !viscous, terms.matrix);
+        scratch.cell_tangent.add(fe_values, q, response, JxW, terms.matrix);
       }
-    if (tangent && !viscous)
-      scratch.cell_tangent.mirror(terms.matrix);
+    if (tangent)
+      scratch.cell_tangent.finish(terms.matrix);
     if (cell->at_boundary())
       add_boundary_terms(cell, scratch, copy, u, tangent);
     // R = inertia + forces.
@@ -300,6 +299,8 @@ namespace sarcomere
                             scratch.face_velocities,
                             c_v,
                             scratch.cell_tangent.components(),
+                            scratch.cell_tangent.displacement_dofs(),
+                            scratch.cell_tangent.face_displacement_dofs(f),
                             current_step,
                             tangent};
         for (const auto &term : boundary_terms)

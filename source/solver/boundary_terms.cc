@@ -38,20 +38,17 @@ namespace sarcomere
                                 fe.normal_vector(q),
                                 face.tangent);
             const double JxW = fe.JxW(q);
-            for (unsigned int i = 0; i < component.size(); ++i)
+            // N_i vanishes on the face unless i has support on it.
+            for (const unsigned int i : face.face_dofs)
               {
                 const unsigned int c_i = component[i];
-                if (!is_displacement(c_i))
-                  continue;
-                const double N_i = fe.shape_value(i, q) * JxW;
+                const double       N_i = fe.shape_value(i, q) * JxW;
                 cell.residual(i) += load.traction[c_i] * N_i;
                 if (face.tangent)
-                  for (unsigned int j = 0; j < component.size(); ++j)
-                    if (is_displacement(component[j]))
-                      cell.matrix(i, j) +=
-                        (load.dtraction_dF[c_i][component[j]] *
-                         fe.shape_grad(j, q)) *
-                        N_i;
+                  for (const unsigned int j : face.dofs)
+                    cell.matrix(i, j) += (load.dtraction_dF[c_i][component[j]] *
+                                          fe.shape_grad(j, q)) *
+                                         N_i;
               }
           }
       }
@@ -100,21 +97,18 @@ namespace sarcomere
             if (normal_only)
               t = (t * N) * N;
             const double JxW = fe.JxW(q);
-            for (unsigned int i = 0; i < component.size(); ++i)
+            // N_i vanishes on the face unless i has support on it.
+            for (const unsigned int i : face.face_dofs)
               {
                 const unsigned int c_i = component[i];
-                if (!is_displacement(c_i))
-                  continue;
-                const double N_i = fe.shape_value(i, q) * JxW;
+                const double       N_i = fe.shape_value(i, q) * JxW;
                 cell.residual(i) += t[c_i] * N_i;
                 if (!face.tangent)
                   continue;
-                for (unsigned int j = 0; j < component.size(); ++j)
+                for (const unsigned int j : face.face_dofs)
                   {
                     const unsigned int c_j = component[j];
-                    if (!is_displacement(c_j))
-                      continue;
-                    const double coupling =
+                    const double       coupling =
                       normal_only ? N[c_i] * N[c_j] : (c_i == c_j ? 1. : 0.);
                     cell.matrix(i, j) += (stiffness + viscous) * coupling *
                                          fe.shape_value(j, q) * N_i;

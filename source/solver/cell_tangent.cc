@@ -5,15 +5,26 @@ namespace sarcomere
 {
   CellTangent::CellTangent(const FiniteElement<3> &fe)
     : component(fe.n_dofs_per_cell())
-    , A_grad(fe.n_dofs_per_cell())
-    , grad(fe.n_dofs_per_cell())
+    , face_displacements(fe.reference_cell().n_faces())
+    , scalar(fe.n_dofs_per_cell())
+    , dof_of(3)
   {
     for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
       {
         component[i] = fe.system_to_component_index(i).first;
+        scalar[i]    = fe.system_to_component_index(i).second;
         (is_displacement(component[i]) ? displacements : pressures)
           .push_back(i);
       }
+    for (unsigned int f = 0; f < face_displacements.size(); ++f)
+      for (const unsigned int i : displacements)
+        if (fe.has_support_on_face(i, f))
+          face_displacements[f].push_back(i);
+    const unsigned int n_scalar = displacements.size() / 3;
+    for (auto &dofs : dof_of)
+      dofs.resize(n_scalar);
+    for (const unsigned int i : displacements)
+      dof_of[component[i]][scalar[i]] = i;
   }
 
   void
@@ -21,30 +32,34 @@ namespace sarcomere
                    const unsigned int    q,
                    const StressResponse &response,
                    const double          JxW,
-                   const bool            symmetric,
                    FullMatrix<double>   &matrix)
   {
-    for (const unsigned int i : displacements)
+    const unsigned int n_u      = displacements.size();
+    const unsigned int n_scalar = dof_of[0].size();
+    const unsigned int n_q      = fe_values.n_quadrature_points;
+    if (q == 0 && (G.m() != 3 * n_q || G.n() != n_scalar))
       {
-        grad[i]                = fe_values.shape_grad(i, q);
-        const Tensor<1, 3> &g  = grad[i];
-        const auto         &Ai = response.A[component[i]];
-        for (unsigned int k = 0; k < 3; ++k)
-          for (unsigned int L = 0; L < 3; ++L)
-            A_grad[i][k][L] =
-              (g[0] * Ai[0][k][L] + g[1] * Ai[1][k][L] + g[2] * Ai[2][k][L]) *
-              JxW;
+        G.reinit(3 * n_q, n_scalar);
+        for (auto &T_c : T)
+          T_c.reinit(n_u, 3 * n_q);
+        product.reinit(n_u, n_scalar);
       }
-    const std::size_t n = displacements.size();
-    for (std::size_t a = 0; a < n; ++a)
+    for (unsigned int J = 0; J < n_scalar; ++J)
       {
-        const unsigned int i  = displacements[a];
-        const auto        &Ti = A_grad[i];
-        for (std::size_t b = symmetric ? a : 0; b < n; ++b)
-          {
-            const unsigned int j = displacements[b];
-            matrix(i, j) += Ti[component[j]] * grad[j];
-          }
+        const Tensor<1, 3> &g = fe_values.shape_grad(dof_of[0][J], q);
+        for (unsigned int L = 0; L < 3; ++L)
+          G(3 * q + L, J) = g[L];
+      }
+    for (unsigned int a = 0; a < n_u; ++a)
+      {
+        const unsigned int  i  = displacements[a];
+        const Tensor<1, 3> &g  = fe_values.shape_grad(i, q);
+        const auto         &Ai = response.A[component[i]];
+        for (unsigned int c = 0; c < 3; ++c)
+          for (unsigned int L = 0; L < 3; ++L)
+            T[c](a, 3 * q + L) =
+              (g[0] * Ai[0][c][L] + g[1] * Ai[1][c][L] + g[2] * Ai[2][c][L]) *
+              JxW;
       }
     for (const unsigned int j : pressures)
       {
@@ -52,7 +67,8 @@ namespace sarcomere
         for (const unsigned int i : displacements)
           {
             const double coupling =
-              (response.dP_dp[component[i]] * grad[i]) * N_j * JxW;
+              (response.dP_dp[component[i]] * fe_values.shape_grad(i, q)) *
+              N_j * JxW;
             matrix(i, j) += coupling;
             matrix(j, i) += coupling;
           }
@@ -63,12 +79,14 @@ namespace sarcomere
   }
 
   void
-  CellTangent::mirror(FullMatrix<double> &matrix) const
+  CellTangent::finish(FullMatrix<double> &matrix)
   {
-    const std::size_t n = displacements.size();
-    for (std::size_t a = 0; a < n; ++a)
-      for (std::size_t b = a + 1; b < n; ++b)
-        matrix(displacements[b], displacements[a]) =
-          matrix(displacements[a], displacements[b]);
+    for (unsigned int c = 0; c < 3; ++c)
+      {
+        T[c].mmult(product, G);
+        for (unsigned int a = 0; a < displacements.size(); ++a)
+          for (unsigned int J = 0; J < product.n(); ++J)
+            matrix(displacements[a], dof_of[c][J]) += product(a, J);
+      }
   }
 } // namespace sarcomere

@@ -5,6 +5,7 @@
 #include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/fe/mapping_fe.h>
 #include <deal.II/fe/mapping_q.h>
+#include <deal.II/fe/mapping_q_cache.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <sarcomere/mesh/mesh.h>
@@ -88,8 +89,14 @@ namespace sarcomere
     else
       {
         // Quadratic geometry on curved meshes (the ellipsoid) even for Q1.
-        mapping = std::make_unique<MappingQ<3>>(
-          scene.mesh.type == "truncated ellipsoid" ? std::max(k, 2u) : k);
+        // The reference configuration never moves: the mapping's support
+        // points (from the manifold, the same numbers as MappingQ's) are
+        // computed once, not at every FEValues::reinit of every assembly.
+        const unsigned int mapping_degree =
+          scene.mesh.type == "truncated ellipsoid" ? std::max(k, 2u) : k;
+        auto cache = std::make_unique<MappingQCache<3>>(mapping_degree);
+        cache->initialize(MappingQ<3>(mapping_degree), triangulation);
+        mapping         = std::move(cache);
         linear_fe       = std::make_unique<FE_Q<3>>(1);
         fe              = mixed_ ?
                             std::make_unique<FESystem<3>>(FE_Q<3>(k), 3, FE_Q<3>(k - 1), 1) :

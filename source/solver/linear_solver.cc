@@ -17,6 +17,7 @@
 #include <Epetra_LinearProblem.h>
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
+#include <dlfcn.h>
 
 namespace sarcomere
 {
@@ -119,6 +120,26 @@ namespace sarcomere
                     ExcMessage("A nonzero entry of the Jacobian has no place "
                                "in the matrix of the direct solver."));
     }
+
+    // OpenBLAS's worker threads wait for work by spinning. On a small
+    // system (MUMPS's fronts too small to share) they only take the core
+    // from the assembly's threads: default.prm (1,335 DoFs) runs 6 % faster
+    // with one BLAS thread, lv_heartbeat.prm (5,055) the same
+    // (doc/performance.md). So below 10,000 DoFs, or with several ranks on
+    // the cores, the BLAS runs on one thread, unless OPENBLAS_NUM_THREADS
+    // says otherwise. Another BLAS than OpenBLAS is left alone.
+    void
+    limit_blas_threads(const types::global_dof_index n_dofs,
+                       const unsigned int            n_ranks)
+    {
+      if (std::getenv("OPENBLAS_NUM_THREADS") != nullptr ||
+          (n_dofs >= 10000 && n_ranks == 1))
+        return;
+      using SetThreads = void (*)(int);
+      if (auto set = reinterpret_cast<SetThreads>(
+            dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+        set(1);
+    }
   } // namespace
 
   LinearSolver::LinearSolver(const LinearSolverParameters &parameters,
@@ -147,6 +168,7 @@ namespace sarcomere
                 ExcMessage("Linear solver/Direct solver = UMFPACK runs on one "
                            "MPI rank only; this run has " +
                            std::to_string(n_ranks) + ": choose MUMPS or KLU."));
+    limit_blas_threads(n_dofs, n_ranks);
     if (!iterative)
       setup_monolithic();
   }
@@ -316,6 +338,13 @@ namespace sarcomere
     const MPI_Comm comm = discretisation.mpi_communicator;
     if (!symbolic_done)
       {
+        // MUMPS rescales the rows and columns at every factorisation
+        // (ICNTL(8) = 77), a quarter of its time on small systems. The
+        // displacement block has one unit (N/m) in every entry and needs no
+        // scaling; a pressure block (m^2, and 1/kappa m^3) keeps it.
+        if (auto *mumps = dynamic_cast<Amesos_Mumps *>(amesos.get());
+            mumps != nullptr && J.n_block_rows() == 1)
+          mumps->SetICNTL(8, 0);
         const int status = amesos->SymbolicFactorization();
         stop_if_mumps_out_of_memory(*amesos, comm, "analysis");
         AssertThrow(status == 0,

@@ -4,6 +4,7 @@
 #include <sarcomere/base/step_failure.h>
 #include <sarcomere/couplings/coupling.h>
 #include <sarcomere/solver/nonlinear_solver.h>
+#include <sarcomere/solver/rigid_modes.h>
 #include <sarcomere/utilities/input.h>
 #include <sarcomere/utilities/stderr_capture.h>
 
@@ -72,10 +73,13 @@ namespace sarcomere
                            "not finite (NaN or infinite): a material "
                            "parameter or the mesh size is beyond what double "
                            "precision can hold."));
+    stiffness = Utilities::MPI::max(stiffness, d.mpi_communicator);
+    // With inertia a free body is a valid problem; quasi-static it is not.
+    if (!(scene.materials.density > 0))
+      check_rigid_body_modes(d, matrix, stiffness);
     double diameter = 0;
     for (const auto &cell : d.owned_cells())
       diameter = std::max(diameter, cell->diameter());
-    stiffness   = Utilities::MPI::max(stiffness, d.mpi_communicator);
     diameter    = Utilities::MPI::max(diameter, d.mpi_communicator);
     force_scale = stiffness * diameter;
     AssertThrow(std::isfinite(force_scale) && force_scale > 0,
@@ -88,6 +92,22 @@ namespace sarcomere
                   "), is not a positive finite number: the mesh size or "
                   "the material parameters are outside what double "
                   "precision can solve, or the material has no stiffness."));
+    // The stopping tolerance is an absolute force: on a body much smaller
+    // or softer than the scene it was chosen for it would accept the
+    // unloaded state as converged (a box of 1e-5 m with the default).
+    const double tolerance = scene.nonlinear_solver.kinsol.function_tolerance;
+    AssertThrow(tolerance <= 1e-5 * force_scale,
+                ExcMessage(
+                  "Nonlinear solver/KINSOL/Function norm stopping tolerance "
+                  "= " +
+                  format_number(tolerance, 3) + " is " +
+                  format_number(tolerance / force_scale, 2) +
+                  " of the force scale of this scene (" +
+                  format_number(force_scale, 3) +
+                  ": the nodal force of a unit strain of its stiffest cell), "
+                  "so a step would count as converged with strains of that "
+                  "order left. Set it at most 1e-5 of the force scale, e.g. " +
+                  format_number(1e-8 * force_scale, 2) + "."));
     reference_volumes = assembler.cavity_volumes();
     cavity_area.clear();
     for (unsigned int k = 0; k < reference_volumes.size(); ++k)

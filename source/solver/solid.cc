@@ -334,7 +334,8 @@ namespace sarcomere
     unsigned int step     = 0;
     unsigned int n_newton = 0;
     // What a checkpoint records of the scene, and a resume compares.
-    const auto fingerprint = scene_fingerprint(scene.entries);
+    const auto fingerprint =
+      scene_fingerprint(scene.entries, scene.data_files());
     if (resume)
       {
         const Checkpoint  c = directory.read_checkpoint();

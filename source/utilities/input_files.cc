@@ -23,16 +23,17 @@ namespace sarcomere
 {
   using namespace dealii;
 
+  std::string
+  read_text(const std::string &file)
+  {
+    std::ifstream      in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
   namespace
   {
-    std::string
-    read_text(const std::string &file)
-    {
-      std::ifstream      in(file, std::ios::binary);
-      std::ostringstream text;
-      text << in.rdbuf();
-      return text.str();
-    }
 
     // The files a .prm scene includes, read as deal.II's ParameterHandler
     // reads them: lines ending in '\' continue on the next one, '#' starts
@@ -89,6 +90,16 @@ namespace sarcomere
             }
           if (done.count(path) > 0)
             continue;
+          // deal.II reads an include inside the reading of its includer
+          // (recursion on the stack): a chain of thousands overflows it.
+          constexpr std::size_t max_include_depth = 64;
+          AssertThrow(stack.size() < max_include_depth,
+                      ExcMessage("Line " + std::to_string(first) + " of " +
+                                 file + " includes " + name + ", " +
+                                 std::to_string(stack.size()) +
+                                 " includes deep from " + stack.front() +
+                                 ": scenes may nest includes at most " +
+                                 std::to_string(max_include_depth) + " deep."));
           files.push_back(path);
           stack.push_back(path);
           scan_includes(name, stack, done, files);
@@ -276,14 +287,24 @@ namespace sarcomere
           skip_past("-->");
         else if (rest.rfind("<![CDATA[", 0) == 0)
           skip_past("]]>");
-        else if (rest.rfind("<!", 0) == 0)
+        else if (rest.rfind("<!DOCTYPE", 0) == 0 && rest.size() > 9 &&
+                 std::isspace(static_cast<unsigned char>(rest[9])))
           {
-            // A DOCTYPE, perhaps with an internal subset in brackets.
-            const auto b = text.find_first_of("[>", i);
-            if (b != npos && text[b] == '[')
-              skip_past("]");
-            skip_past(">");
+            // As the parser (rapidxml) reads it: the DOCTYPE ends at the
+            // first '>' outside its brackets, which may nest.
+            int brackets = 0;
+            for (++i; i < text.size(); ++i)
+              if (text[i] == '[')
+                ++brackets;
+              else if (text[i] == ']')
+                --brackets;
+              else if (text[i] == '>' && brackets == 0)
+                break;
+            ++i;
           }
+        else if (rest.rfind("<!", 0) == 0)
+          skip_past(">"); // any other '<!' node ends at its first '>'
+
         else if (rest.rfind("</", 0) == 0)
           {
             if (depth > 0)

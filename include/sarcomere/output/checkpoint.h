@@ -40,9 +40,14 @@ namespace sarcomere
   };
 
   // The entries of Scene::entries that a resumed run must share with the
-  // run that wrote the checkpoint: all but Output/... and Time/End time.
+  // run that wrote the checkpoint: all but Output/... and Time/End time;
+  // and for each data file the run reads (Scene::data_files(): what it is,
+  // its path) a digest of its contents (with the HDF5 files an XDMF file
+  // names), so that a mesh or fibre file changed in place is noticed.
   std::map<std::string, std::string>
-  scene_fingerprint(const std::map<std::string, std::string> &entries);
+  scene_fingerprint(
+    const std::map<std::string, std::string>               &entries,
+    const std::vector<std::pair<std::string, std::string>> &data_files = {});
 
   // Empty if `saved` and `current` agree; else the entries that differ
   // (at most three), "Section/Entry = saved (checkpoint), current (now)".

@@ -21,7 +21,8 @@ namespace sarcomere
 {
   // What a term sees of one boundary face of a cell: the face values, u,
   // grad u and the velocity v of the time scheme at its quadrature points,
-  // dv/du, the component of each shape function and the step.
+  // dv/du, the component of each shape function, the shape functions of the
+  // displacement (all, and those with support on the face) and the step.
   struct FaceData
   {
     const FEFaceValues<3>           &fe_face_values;
@@ -30,6 +31,8 @@ namespace sarcomere
     const std::vector<Tensor<1, 3>> &v;
     const double                     dv_du;
     const std::vector<unsigned int> &component;
+    const std::vector<unsigned int> &dofs;
+    const std::vector<unsigned int> &face_dofs;
     const StepInfo                  &step;
     const bool                       tangent;
   };

@@ -19,6 +19,10 @@ namespace sarcomere
   // file uses, far below what overflows the stack of the recursive parsers.
   constexpr unsigned int max_nesting_depth = 200;
 
+  // The bytes of `file` (empty if it cannot be read).
+  std::string
+  read_text(const std::string &file);
+
   // The extension of `file` in lower case, with its dot (".vtu").
   std::string
   file_extension(const std::string &file);
