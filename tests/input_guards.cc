@@ -493,6 +493,28 @@ main()
                   "yes" :
                   "NO")
             << std::endl;
+    // A user's files whose names only look like results: kept by the run's
+    // clean-up, which removes the names it writes and no others.
+    const std::vector<std::string> look_alike = {"solution-mine.vtu",
+                                                 "statistics.csv.tmp.notes.txt",
+                                                 "parameters.prm.tmp.old",
+                                                 "checkpoint-final.bin"};
+    for (const std::string &file : look_alike)
+      write_file("results_inputs/" + file, "mine\n");
+    write_file("results_inputs/solution-00099.vtu", "an old result\n");
+    deallog
+      << "a run into a folder with look-alike names: exit status "
+      << run_sarcomere("case_good.prm --set Output/Directory=results_inputs",
+                       ignored);
+    bool kept = true;
+    for (const std::string &file : look_alike)
+      kept = kept && read_file("results_inputs/" + file) == "mine\n";
+    deallog << ", the user's files kept: " << (kept ? "yes" : "NO")
+            << ", the old result removed: "
+            << (std::filesystem::exists("results_inputs/solution-00099.vtu") ?
+                  "NO" :
+                  "yes")
+            << std::endl;
   }
 
   // Labels of Postprocessing/Points name CSV columns.

@@ -2,41 +2,23 @@
 #include <sarcomere/utilities/input.h>
 
 #include <filesystem>
+#include <regex>
 
 namespace sarcomere
 {
-  namespace
-  {
-    bool
-    ends_with(const std::string &name, const std::string &end)
-    {
-      return name.size() >= end.size() &&
-             name.compare(name.size() - end.size(), end.size(), end) == 0;
-    }
-
-    bool
-    starts_with(const std::string &name, const std::string &start)
-    {
-      return name.rfind(start, 0) == 0;
-    }
-  } // namespace
-
   // The files a run writes into Output/Directory, and the temporary names
-  // it writes them under (write_file_atomically: NAME.tmp.PID).
+  // it writes them under (write_file_atomically: NAME.tmp.PID): these names
+  // exactly, so that a user's solution-mine.vtu or notes.tmp.txt is not
+  // taken for one.
   bool
   is_result_file(const std::string &name)
   {
-    const auto written = [](const std::string &file) {
-      return file == "statistics.csv" || file == "statistics_columns.csv" ||
-             file == "parameters.prm" || file == "summary.txt" ||
-             file == "solution.pvd" ||
-             (starts_with(file, "solution-") &&
-              (ends_with(file, ".vtu") || ends_with(file, ".pvtu"))) ||
-             (starts_with(file, "checkpoint-") && ends_with(file, ".bin"));
-    };
-    const auto tmp = name.find(".tmp.");
-    return written(name) ||
-           (tmp != std::string::npos && written(name.substr(0, tmp)));
+    static const std::regex written(
+      "(statistics\\.csv|statistics_columns\\.csv|parameters\\.prm|"
+      "summary\\.txt|solution\\.pvd|solution-[0-9]{5,}(\\.[0-9]{4,})?\\.vtu|"
+      "solution-[0-9]{5,}\\.pvtu|checkpoint-[0-9]{5,}(-rank[0-9]{4,}of[0-9]{4,})?"
+      "\\.bin)(\\.tmp\\.[0-9]+)?");
+    return std::regex_match(name, written);
   }
 
   void

@@ -88,12 +88,16 @@ namespace sarcomere
       }
     else
       {
-        // Quadratic geometry on curved meshes (the ellipsoid) even for Q1.
+        // Quadratic geometry on curved meshes (the ellipsoid) even for Q1,
+        // unless Finite element/Mapping degree says otherwise.
         // The reference configuration never moves: the mapping's support
         // points (from the manifold, the same numbers as MappingQ's) are
         // computed once, not at every FEValues::reinit of every assembly.
         const unsigned int mapping_degree =
-          scene.mesh.type == "truncated ellipsoid" ? std::max(k, 2u) : k;
+          scene.finite_element.mapping_degree > 0 ?
+            scene.finite_element.mapping_degree :
+          scene.mesh.type == "truncated ellipsoid" ? std::max(k, 2u) :
+                                                     k;
         auto cache = std::make_unique<MappingQCache<3>>(mapping_degree);
         cache->initialize(MappingQ<3>(mapping_degree), triangulation);
         mapping         = std::move(cache);

@@ -41,6 +41,15 @@ namespace sarcomere
                         "0",
                         Patterns::Integer(0, 3),
                         "Gauss points per direction beyond degree + 1 [-].");
+      prm.declare_entry("Mapping degree",
+                        "0",
+                        Patterns::Integer(0, 2),
+                        "Degree of the geometry of hexahedra (MappingQ): 0 "
+                        "chooses the displacement's degree, and at least 2 "
+                        "on the curved truncated ellipsoid; 1 gives flat "
+                        "faces, as a mesh of linear cells has "
+                        "(doc/elastodynamics.md, section 7). Tetrahedra are "
+                        "always flat [-].");
     }
     prm.leave_subsection();
   }
@@ -51,6 +60,7 @@ namespace sarcomere
     prm.enter_subsection("Finite element");
     degree           = prm.get_integer("Polynomial degree");
     extra_quadrature = prm.get_integer("Extra quadrature order");
+    mapping_degree   = prm.get_integer("Mapping degree");
     prm.leave_subsection();
   }
 

@@ -16,6 +16,7 @@ namespace sarcomere
   {
     unsigned int degree;           // displacement polynomial degree
     unsigned int extra_quadrature; // quadrature order above degree + 1
+    unsigned int mapping_degree;   // of hexahedra; 0: automatic
 
     static void
     declare_parameters(ParameterHandler &prm);
