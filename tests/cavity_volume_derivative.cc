@@ -5,7 +5,8 @@
 // - g = dR/dp_cav = -dV/du against (R(p + h) - R(p - h)) / 2h,
 // - the Jacobian (cavity pressure and spring-dashpot supports included)
 //   against differences of the residual,
-// and V(0) against the exact volume of the cavity of the ellipsoid.
+// and V(0) against the exact volume of the cavity of the ellipsoid, with
+// curved faces and with flat ones (Finite element/Mapping degree = 1).
 #include <sarcomere/scene.h>
 #include <sarcomere/solver/solid.h>
 
@@ -55,6 +56,20 @@ main()
     deallog << "V(0) = " << assembler.cavity_volumes()[0] * 1e6 << " mL, exact "
             << exact * 1e6 << " mL, relative error "
             << std::abs(assembler.cavity_volumes()[0] - exact) / exact
+            << std::endl;
+    // Flat faces (Finite element/Mapping degree = 1) cut the curved
+    // endocardium: a smaller cavity, and a larger error.
+    Scene flat_scene;
+    flat_scene.read("scene.prm", {"Finite element/Mapping degree=1"});
+    Solid flat(flat_scene);
+    flat.setup();
+    VectorType flat_zero = flat.get_solution(), flat_r;
+    flat.assemble(flat_zero, 0.001, &flat_r, nullptr);
+    const double V_flat = flat.get_assembler().cavity_volumes()[0];
+    deallog << "flat faces: V(0) = " << V_flat * 1e6
+            << " mL, below the curved one: "
+            << (V_flat < assembler.cavity_volumes()[0] ? "yes" : "NO")
+            << ", relative error " << std::abs(V_flat - exact) / exact
             << std::endl;
   }
 
