@@ -111,6 +111,17 @@ install(TARGETS sarcomere RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/sarcomere
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
+# The scenes with the meshes they name (../meshes from prm/), the docs and
+# the plot script under share/sarcomere: an installed sarcomere runs
+# share/sarcomere/prm/*.prm as the source tree does.
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/prm ${CMAKE_SOURCE_DIR}/meshes
+                  ${CMAKE_SOURCE_DIR}/doc
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/sarcomere)
+install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/LICENSE
+              ${CMAKE_SOURCE_DIR}/CITATION.cff
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/sarcomere)
+install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/plot_statistics.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/sarcomere/scripts)
 
 set(SARCOMERE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sarcomere)
 install(EXPORT sarcomereTargets NAMESPACE sarcomere::

@@ -2,7 +2,8 @@
 # the test install_package):
 # 1. installs the build tree BUILD_DIR into the fresh prefix
 #    BUILD_DIR/install-test and checks that the installed sarcomere runs
-#    with the installed library;
+#    with the installed library, and an installed scene with the installed
+#    mesh it names (share/sarcomere: scenes, meshes, docs, plot script);
 # 2. configures and builds examples/bcs_at_a_point in a fresh directory
 #    against that prefix only (no package registry, not the source tree's
 #    include directory: checked in the compile commands);
@@ -44,6 +45,10 @@ set(example ${SOURCE_DIR}/examples/bcs_at_a_point)
 file(REMOVE_RECURSE ${prefix} ${example_build})
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(file bin/sarcomere include/sarcomere/active_laws/bcs_law.h
+             share/sarcomere/prm/default.prm share/sarcomere/doc/parameters.md
+             share/sarcomere/meshes/arostica2025/ellipsoid_0.005.xdmf
+             share/sarcomere/scripts/plot_statistics.py
+             share/sarcomere/LICENSE
              ${LIBDIR}/cmake/sarcomere/sarcomereConfig.cmake
              ${LIBDIR}/cmake/sarcomere/sarcomereConfigVersion.cmake
              ${LIBDIR}/cmake/sarcomere/sarcomereTargets.cmake)
@@ -57,6 +62,14 @@ require_prefix_library(${prefix}/bin/sarcomere)
 run(${prefix}/bin/sarcomere --print-parameters)
 require_contains("${output}" "set Passive law" "bin/sarcomere --print-parameters")
 require_contains("${output}" "subsection BCS" "bin/sarcomere --print-parameters")
+# An installed scene finds the installed mesh it names (../meshes).
+run(${prefix}/bin/sarcomere
+    ${prefix}/share/sarcomere/prm/arostica2025_step1_official_mesh.prm
+    --quiet --set "Time/End time=1e-9"
+    --set "Output/Directory=${BUILD_DIR}/install-test-run")
+# The cavity of the official mesh, 167.5 mL: the mesh was read.
+require_contains("${output}" "lv volume: 0.0001675"
+                 "the installed arostica2025_step1_official_mesh.prm")
 message(STATUS "installed into ${prefix}; bin/sarcomere loads "
                "${LIBDIR}/libsarcomere_lib.so")
 
