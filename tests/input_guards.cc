@@ -455,7 +455,8 @@ main()
 
   // FIFOs as inputs: refused, never read (a read would block).
   {
-    for (const std::string fifo : {"fifo.prm", "fifo.msh", "fifo.txt"})
+    for (const std::string fifo :
+         {"fifo.prm", "fifo.msh", "fifo.txt", "fifo.xdmf", "fifo.h5"})
       {
         std::filesystem::remove(fifo);
         ::mkfifo(fifo.c_str(), 0644);
@@ -471,6 +472,17 @@ main()
              good_scene,
              "--set \"Active law/Type=BCS\" --set \"Activation/"
              "Depolarization time file=fifo.txt\"");
+    // The message names the entry (an .xdmf) and says FIFO (its HDF5).
+    run_case("a FIFO as an XDMF depolarization time file",
+             good_scene,
+             "--set \"Active law/Type=BCS\" --set \"Activation/"
+             "Depolarization time file=fifo.xdmf\"");
+    write_file(
+      "h5_fifo.xdmf",
+      xdmf("12 3", "fifo.h5:/geometry", "2 8", "0 1 2 3 4 5 6 7", true));
+    run_case("an XDMF mesh whose HDF5 file is a FIFO",
+             good_scene,
+             mesh_file + "h5_fifo.xdmf\"");
   }
 
   // An input file inside Output/Directory under the name of a result: the

@@ -253,11 +253,11 @@ namespace sarcomere
   }
 
   FieldFile
-  read_field_file(const std::string &file)
+  read_field_file(const std::string &file, const std::string &entry)
   {
     AssertThrow(is_field_file(file),
                 ExcMessage(file + " is neither a .vtu nor an .xdmf file."));
-    require_regular_file(file, "");
+    require_regular_file(file, entry);
     const bool vtu    = file_extension(file) == ".vtu";
     FieldFile  result = vtu ? read_vtu(file) : read_xdmf(file);
     result.file_name  = file;

@@ -22,7 +22,7 @@ namespace sarcomere
                   const Triangulation<3> &triangulation,
                   const bool              cell_data_allowed)
   {
-    const FieldFile   field = read_field_file(file);
+    const FieldFile   field = read_field_file(file, file_entry);
     const std::string named = "The array '" + array_name + "' (" + array_entry +
                               ") of " + file + " (" + file_entry + ")";
     const FieldArray *array    = field.point_array(array_name);

@@ -173,8 +173,11 @@ namespace sarcomere
         h5 = directory / h5;
       const std::string dataset = location.substr(colon + 1);
       std::error_code   code;
-      if (!std::filesystem::is_regular_file(h5, code))
+      if (!std::filesystem::exists(h5, code))
         fail(what + ": the HDF5 file " + h5.string() + " does not exist");
+      if (!std::filesystem::is_regular_file(h5, code))
+        fail(what + ": the HDF5 file " + h5.string() +
+             " is not a regular file (a FIFO, a directory or a device)");
       const SilenceHdf5 silence; // the errors are ours to say
       const std::size_t h5_size = std::filesystem::file_size(h5, code);
       const hid_t       h5_file =

@@ -96,7 +96,8 @@ namespace sarcomere
   read_mesh_file(const MeshParameters &parameters,
                  Triangulation<3>     &triangulation)
   {
-    const FieldFile   file = read_field_file(parameters.file_name);
+    const FieldFile file =
+      read_field_file(parameters.file_name, "Mesh/File name");
     const std::string named =
       "The mesh file " + parameters.file_name + " (Mesh/File name)";
     const auto integer_array = [&](const std::string &name,

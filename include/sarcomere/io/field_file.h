@@ -95,9 +95,10 @@ namespace sarcomere
   // quadrilateral that is no face of a volume cell. Coincident points
   // (within 1e-6 of the shortest distance between two corners of a volume
   // cell) are one point to the cells: the cells refer to the first of them;
-  // `points` and the point data keep them all.
+  // `points` and the point data keep them all. `entry` names the entry
+  // that gave the file, for the message of a path that is no regular file.
   FieldFile
-  read_field_file(const std::string &file);
+  read_field_file(const std::string &file, const std::string &entry = "");
 
   FieldFile
   read_vtu(const std::string &file);
