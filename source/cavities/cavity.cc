@@ -125,18 +125,15 @@ namespace sarcomere
                   const std::vector<Tensor<1, 3>> &u,
                   const std::vector<Tensor<2, 3>> &grad_u,
                   const std::vector<unsigned int> &component,
+                  const std::vector<unsigned int> &dofs,
                   const Point<3>                  &x0,
                   Vector<double>                  *gradient,
                   FullMatrix<double>              *hessian,
                   const double                     hessian_factor)
   {
     const bool with_hessian = hessian != nullptr && hessian_factor != 0;
-    // The shape functions of the displacement, and per point their values,
+    // Per point, of the shape functions of the displacement: their values,
     // gradients, grad N_i x N and DT[e_c (x) grad N_i] for c = 0, 1, 2.
-    std::vector<unsigned int> dofs;
-    for (unsigned int i = 0; i < component.size(); ++i)
-      if (component[i] < 3)
-        dofs.push_back(i);
     const std::size_t         n = dofs.size();
     std::vector<double>       N_i(with_hessian ? n : 0);
     std::vector<Tensor<1, 3>> grad_i(N_i.size()), grad_i_x_N(N_i.size()),

@@ -30,10 +30,7 @@ namespace sarcomere
   {
     // Marks a checkpoint that was written to its end.
     const std::string end_mark = "sarcomere checkpoint end";
-  } // namespace
 
-  namespace
-  {
     struct FNV1a
     {
       std::uint64_t hash = 14695981039346656037ull;
@@ -131,7 +128,6 @@ namespace sarcomere
       result += "; and " + std::to_string(n - 3) + " more";
     return result;
   }
-
 
   std::uint64_t
   checkpoint_checksum(const Checkpoint &c)

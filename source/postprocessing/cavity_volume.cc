@@ -2,6 +2,7 @@
 #include <deal.II/fe/fe_values.h>
 
 #include <sarcomere/postprocessing/cavity_volume.h>
+#include <sarcomere/solver/cell_tangent.h>
 
 namespace sarcomere
 {
@@ -22,9 +23,7 @@ namespace sarcomere
     const unsigned int        n_q = d.face_quadrature.size();
     std::vector<Tensor<2, 3>> grad_u(n_q);
     std::vector<Tensor<1, 3>> u_values(n_q);
-    std::vector<unsigned int> component(d.fe->n_dofs_per_cell());
-    for (unsigned int i = 0; i < component.size(); ++i)
-      component[i] = d.fe->system_to_component_index(i).first;
+    const CellTangent         shape_functions(*d.fe); // the component table
     const FEValuesExtractors::Vector displacement(first_u_component);
     for (const auto &cell : d.owned_cells())
       if (cell->at_boundary())
@@ -37,11 +36,13 @@ namespace sarcomere
                   fe_face_values[displacement].get_function_gradients(u,
                                                                       grad_u);
                   fe_face_values[displacement].get_function_values(u, u_values);
-                  volumes[k] += add_cavity_face(fe_face_values,
-                                                u_values,
-                                                grad_u,
-                                                component,
-                                                cavities[k].base_point);
+                  volumes[k] +=
+                    add_cavity_face(fe_face_values,
+                                    u_values,
+                                    grad_u,
+                                    shape_functions.components(),
+                                    shape_functions.displacement_dofs(),
+                                    cavities[k].base_point);
                 }
     for (double &volume : volumes)
       volume = Utilities::MPI::sum(volume, d.mpi_communicator);

@@ -160,6 +160,7 @@ namespace sarcomere
                           face.u,
                           face.grad_u,
                           face.component,
+                          face.dofs,
                           cavity.base_point,
                           &face_gradient,
                           face.tangent ? &cell.matrix : nullptr,

@@ -6,25 +6,21 @@ namespace sarcomere
   CellTangent::CellTangent(const FiniteElement<3> &fe)
     : component(fe.n_dofs_per_cell())
     , face_displacements(fe.reference_cell().n_faces())
-    , scalar(fe.n_dofs_per_cell())
-    , dof_of(3)
+    // Base element 0 is the displacement's scalar element.
+    , dof_of(3, std::vector<unsigned int>(fe.base_element(0).n_dofs_per_cell()))
   {
     for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
       {
-        component[i] = fe.system_to_component_index(i).first;
-        scalar[i]    = fe.system_to_component_index(i).second;
-        (is_displacement(component[i]) ? displacements : pressures)
-          .push_back(i);
+        const auto [c, J] = fe.system_to_component_index(i);
+        component[i]      = c;
+        (is_displacement(c) ? displacements : pressures).push_back(i);
+        if (is_displacement(c))
+          dof_of[c][J] = i;
       }
     for (unsigned int f = 0; f < face_displacements.size(); ++f)
       for (const unsigned int i : displacements)
         if (fe.has_support_on_face(i, f))
           face_displacements[f].push_back(i);
-    const unsigned int n_scalar = displacements.size() / 3;
-    for (auto &dofs : dof_of)
-      dofs.resize(n_scalar);
-    for (const unsigned int i : displacements)
-      dof_of[component[i]][scalar[i]] = i;
   }
 
   void

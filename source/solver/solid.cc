@@ -333,9 +333,12 @@ namespace sarcomere
     StepControl  step_control(scene.time);
     unsigned int step     = 0;
     unsigned int n_newton = 0;
-    // What a checkpoint records of the scene, and a resume compares.
+    // What a checkpoint records of the scene, and a resume compares (it
+    // reads every data file: only when checkpoints are read or written).
     const auto fingerprint =
-      scene_fingerprint(scene.entries, scene.data_files());
+      resume || scene.output.checkpoint_interval > 0 ?
+        scene_fingerprint(scene.entries, scene.data_files()) :
+        std::map<std::string, std::string>();
     if (resume)
       {
         const Checkpoint  c = directory.read_checkpoint();

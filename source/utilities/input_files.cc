@@ -34,7 +34,6 @@ namespace sarcomere
 
   namespace
   {
-
     // The files a .prm scene includes, read as deal.II's ParameterHandler
     // reads them: lines ending in '\' continue on the next one, '#' starts
     // a comment, "include FILE" (or INCLUDE) opens FILE as given. `file`
@@ -304,7 +303,6 @@ namespace sarcomere
           }
         else if (rest.rfind("<!", 0) == 0)
           skip_past(">"); // any other '<!' node ends at its first '>'
-
         else if (rest.rfind("</", 0) == 0)
           {
             if (depth > 0)

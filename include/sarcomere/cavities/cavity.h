@@ -40,7 +40,8 @@ namespace sarcomere
   // (x - x0) . n = 0 on it):
   //   V = -1/3 int (x - x0) . T dA,   T = cof(F) N,  x = X + u,
   // and, if asked, its derivatives for the shape functions phi_i = N_i e_ci
-  // of the displacement (component[i] < 3; the others get 0):
+  // of the displacement (`dofs`, those with component[i] < 3; the others
+  // get 0):
   //   dV/du_i = -1/3 int [T . phi_i + (x - x0) . DT[grad phi_i]] dA,
   //   d2V/du_i du_j = -1/3 int [DT[grad phi_j] . phi_i + DT[grad phi_i] .
   //                   phi_j + (x - x0) . (e_ci x e_cj) N . (grad N_i x
@@ -53,6 +54,7 @@ namespace sarcomere
                   const std::vector<Tensor<1, 3>> &u,
                   const std::vector<Tensor<2, 3>> &grad_u,
                   const std::vector<unsigned int> &component,
+                  const std::vector<unsigned int> &dofs,
                   const Point<3>                  &x0,
                   Vector<double>                  *gradient       = nullptr,
                   FullMatrix<double>              *hessian        = nullptr,

@@ -67,7 +67,6 @@ namespace sarcomere
     std::vector<unsigned int> displacements; // the shape functions of u
     std::vector<unsigned int> pressures;     // and of p (mixed)
     std::vector<std::vector<unsigned int>> face_displacements; // per face
-    std::vector<unsigned int>              scalar;  // J of each shape function
     std::vector<std::vector<unsigned int>> dof_of;  // [c][J]: the i of (J, c)
     std::array<FullMatrix<double>, 3>      T;       // T_c[i][qL], i over u only
     FullMatrix<double>                     G;       // G[qL][J]
